@@ -19,7 +19,7 @@ class FlatStyle:
         return f"M[{p + 1}]"
 
     def candidate(self, plan: NetPlan, t: int) -> str:
-        return f"CAND[{t + 1}]"
+        return f"PN_CAND[{t + 1}]"
 
     def enabled(self, plan: NetPlan, t: int) -> str:
         terms = []
@@ -85,7 +85,7 @@ class FlatStyle:
                  for t in net.transitions] or ["FALSE"]
         outputs = [iec.Variable("M", iec.Array(((1, n_p),), mtype), run_length(m0),
                                 "marking, in the declaration order of the places")]
-        local = [iec.Variable("CAND", iec.Array(((1, n_t),), BOOL), run_length(armed),
+        local = [iec.Variable("PN_CAND", iec.Array(((1, n_t),), BOOL), run_length(armed),
                               "candidate flags: evaluate this transition in this scan")]
         for name, size, init in flag_declarations(plan):
             vtype = BOOL if size is None else iec.Array(((1, size),), BOOL)

@@ -19,7 +19,7 @@ input -> same bytes)::
                         controllable:   request (variable), request_is_output, drives [INST.PIN],
                                         guard? {origin: input|fb_output, path}
                         uncontrollable: edge, fault (FAULT[k]), signal {origin, path}
-                        timed:          delay_ms, timer (TMR[k])}}
+                        timed:          delay_ms, timer (PN_TMR[k])}}
     instances  {name: {name: IEC name, type, external, call: event|always|never, line}}
 
 A harness drives ``inputs`` by name, overwrites ``signal.path`` of FB-driven
@@ -262,6 +262,20 @@ def report_text(net, plan: NetPlan, options: GenerateOptions, files: dict) -> st
     if plan.instances:
         lines.append(f"FB instances {len(plan.instances)}; external FB types (not in library/, declared and "
                      f"called only): {', '.join(external) if external else 'none'}")
+    renames = renamed_names(plan)
+    if renames:
+        lines.append(f"names changed to be valid, unique IEC identifiers ({len(renames)}):")
+        lines += [f"  {what} {original!r} -> {name}" for what, original, name in renames]
+    lines.append("files:")
     for name in sorted(files):
         lines.append(f"  {name}: {len(files[name])} bytes")
     return "\n".join(lines) + "\n"
+
+
+def renamed_names(plan: NetPlan) -> list:
+    """(what, net name, IEC name) of every program-level name that differs from the net's."""
+    out = [("input", original, name) for name, original in plan.inputs if name != original]
+    out += [("request of", plan.net.transitions[t].name, name) for t, name in plan.requests.items()
+            if name != plan.net.transitions[t].name]
+    out += [("instance", i.original, i.name) for i in plan.instances if i.name != i.original]
+    return out

@@ -6,7 +6,7 @@ Arc data is sparse: one PN_ARC list node per enabling arc and per nonzero
 marking change, one PN_LINK node per (place, consumer). ``alloc='static'``
 (default) declares those nodes as arrays sized at generation time;
 ``alloc='dynamic'`` allocates each node with CODESYS' ``__NEW`` on the first
-scan, as the thesis does (and raises ALLOC_FAULT if the heap is exhausted).
+scan, as the thesis does (and raises PN_ALLOC_FAULT if the heap is exhausted).
 A switchable monitor's enabling arcs carry a GATE pointer to the switch input,
 so they restrict only while it is TRUE; its firing arcs always apply.
 """
@@ -39,24 +39,24 @@ class OopStyle:
         self.alloc = alloc
 
     def candidate(self, plan: NetPlan, t: int) -> str:
-        return f"transitions[{t + 1}].CANDIDATE"
+        return f"PN_TRANSITIONS[{t + 1}].CANDIDATE"
 
     def enabled(self, plan: NetPlan, t: int) -> str:
-        return f"transitions[{t + 1}].enabled()"
+        return f"PN_TRANSITIONS[{t + 1}].enabled()"
 
     def mark(self, plan: NetPlan, targets, out) -> None:
         for t in dict.fromkeys(targets):
-            out(f"transitions[{t + 1}].markCandidate();")
+            out(f"PN_TRANSITIONS[{t + 1}].markCandidate();")
 
     def after_fire(self, plan: NetPlan, t: int) -> list:
         tr = plan.net.transitions[t]
         if tr.kind == "uncontrollable" and tr.edge == "rising":
             return []
         # t may still be enabled; the places that gained tokens marked their consumers.
-        return [f"transitions[{t + 1}].markCandidate();"]
+        return [f"PN_TRANSITIONS[{t + 1}].markCandidate();"]
 
     def fire(self, plan: NetPlan, t: int, out, after) -> tuple:
-        first = out(f"IF transitions[{t + 1}].fire() THEN")
+        first = out(f"IF PN_TRANSITIONS[{t + 1}].fire() THEN")
         out.indent()
         for line in after:
             out(line)
@@ -92,40 +92,40 @@ class OopStyle:
         n_a, n_l = max(1, len(plain)), max(1, len(links))
         outputs = [iec.Variable("places", iec.Array(((1, n_p),), iec.Derived("PN_PLACE")), None,
                                 "the places; places[i].MARKING is the marking")]
-        local = [iec.Variable("transitions", iec.Array(((1, n_t),), iec.Derived("PN_TRANSITION")), None)]
+        local = [iec.Variable("PN_TRANSITIONS", iec.Array(((1, n_t),), iec.Derived("PN_TRANSITION")), None)]
         for name, size, init in flag_declarations(plan):
             vtype = BOOL if size is None else iec.Array(((1, size),), BOOL)
             local.append(iec.Variable(name, vtype, init))
-        local.append(iec.Variable("READY", BOOL, None, "the arc lists are built"))
+        local.append(iec.Variable("PN_READY", BOOL, None, "the arc lists are built"))
         if self.alloc == "static":
-            local.append(iec.Variable("ARCS", iec.Array(((1, n_a + self._gated_count(arcs)),),
+            local.append(iec.Variable("PN_ARCS", iec.Array(((1, n_a + self._gated_count(arcs)),),
                                                         iec.Derived("PN_ARC")), None, "arc list nodes"))
-            local.append(iec.Variable("LINKS", iec.Array(((1, n_l),), iec.Derived("PN_LINK")), None,
+            local.append(iec.Variable("PN_LINKS", iec.Array(((1, n_l),), iec.Derived("PN_LINK")), None,
                                       "consumer list nodes"))
         else:
-            local.append(iec.Variable("PA", iec.Pointer(iec.Derived("PN_ARC"))))
-            local.append(iec.Variable("PL", iec.Pointer(iec.Derived("PN_LINK"))))
-            local.append(iec.Variable("ALLOC_FAULT", BOOL, None, "__NEW returned 0: the net is not built"))
+            local.append(iec.Variable("PN_PA", iec.Pointer(iec.Derived("PN_ARC"))))
+            local.append(iec.Variable("PN_PL", iec.Pointer(iec.Derived("PN_LINK"))))
+            local.append(iec.Variable("PN_ALLOC_FAULT", BOOL, None, "__NEW returned 0: the net is not built"))
         m0 = [p.marking for p in net.places] or [0]
         phase = [PHASE_CODE[plan.group_of[t][0]] for t in range(len(net.transitions))] or [0]
         group = [plan.group_of[t][1] for t in range(len(net.transitions))] or [0]
         armed = ["FALSE" if (t.kind == "uncontrollable" and t.edge == "rising") else "TRUE"
                  for t in net.transitions] or ["FALSE"]
         consts = [
-            iec.Variable("M_INIT", iec.Array(((1, n_p),), iec.Elementary(plan.marking_type)), run_length(m0),
+            iec.Variable("PN_M_INIT", iec.Array(((1, n_p),), iec.Elementary(plan.marking_type)), run_length(m0),
                          "initial marking"),
-            iec.Variable("T_PHASE", iec.Array(((1, n_t),), SINT), run_length(phase), "1 uncontrollable, 2 timed, "
+            iec.Variable("PN_T_PHASE", iec.Array(((1, n_t),), SINT), run_length(phase), "1 uncontrollable, 2 timed, "
                          "3 controllable"),
-            iec.Variable("T_GROUP", iec.Array(((1, n_t),), DINT), run_length(group)),
-            iec.Variable("T_ARMED", iec.Array(((1, n_t),), BOOL), run_length(armed)),
-            iec.Variable("ARC_T", iec.Array(((1, n_a),), DINT), run_length([a[0] + 1 for a in plain] or [0])),
-            iec.Variable("ARC_P", iec.Array(((1, n_a),), DINT), run_length([a[1] + 1 for a in plain] or [0])),
-            iec.Variable("ARC_W", iec.Array(((1, n_a),), iec.Elementary(plan.marking_type)), run_length([a[2] for a in plain] or [0]),
+            iec.Variable("PN_T_GROUP", iec.Array(((1, n_t),), DINT), run_length(group)),
+            iec.Variable("PN_T_ARMED", iec.Array(((1, n_t),), BOOL), run_length(armed)),
+            iec.Variable("PN_ARC_T", iec.Array(((1, n_a),), DINT), run_length([a[0] + 1 for a in plain] or [0])),
+            iec.Variable("PN_ARC_P", iec.Array(((1, n_a),), DINT), run_length([a[1] + 1 for a in plain] or [0])),
+            iec.Variable("PN_ARC_W", iec.Array(((1, n_a),), iec.Elementary(plan.marking_type)), run_length([a[2] for a in plain] or [0]),
                          "enabling: Pre weight; firing: Post - Pre"),
-            iec.Variable("ARC_KIND", iec.Array(((1, n_a),), SINT), run_length([a[3] for a in plain] or [0]),
+            iec.Variable("PN_ARC_KIND", iec.Array(((1, n_a),), SINT), run_length([a[3] for a in plain] or [0]),
                          "1 enabling, 2 firing"),
-            iec.Variable("LINK_P", iec.Array(((1, n_l),), DINT), run_length([p + 1 for p, _ in links] or [0])),
-            iec.Variable("LINK_T", iec.Array(((1, n_l),), DINT), run_length([t + 1 for _, t in links] or [0])),
+            iec.Variable("PN_LINK_P", iec.Array(((1, n_l),), DINT), run_length([p + 1 for p, _ in links] or [0])),
+            iec.Variable("PN_LINK_T", iec.Array(((1, n_l),), DINT), run_length([t + 1 for _, t in links] or [0])),
         ]
         return {"VAR_OUTPUT": outputs, "VAR": local, "VAR CONSTANT": consts}
 
@@ -144,23 +144,23 @@ class OopStyle:
         if not static:
             out.comment("alloc dynamic: needs 'Use dynamic memory allocation' (heap size) in the "
                         "application properties; __NEW is a CODESYS extension")
-        out("IF NOT READY THEN")
+        out("IF NOT PN_READY THEN")
         out.indent()
-        out("READY := TRUE;")
+        out("PN_READY := TRUE;")
         if net.places:
-            out(f"FOR K := 1 TO {len(net.places)} DO")
+            out(f"FOR PN_K := 1 TO {len(net.places)} DO")
             out.indent()
-            out(f"places[K].setInitialMarking(M0 := M_INIT[K], MAX_MARKING := {plan.marking_limit});")
+            out(f"places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := {plan.marking_limit});")
             out.dedent()
             out("END_FOR;")
         if net.transitions:
-            out(f"FOR K := 1 TO {len(net.transitions)} DO")
+            out(f"FOR PN_K := 1 TO {len(net.transitions)} DO")
             out.indent()
-            out("CASE T_PHASE[K] OF")
+            out("CASE PN_T_PHASE[PN_K] OF")
             for phase, code in PHASE_CODE.items():
                 if plan.phases[phase]:
-                    out(f"{code}: transitions[K].setArcs(GROUP_FLAG := ADR(CG_{phase}[T_GROUP[K]]), "
-                        f"PHASE_FLAG := ADR(ANY_{phase}), ARMED := T_ARMED[K]);")
+                    out(f"{code}: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_{phase}[PN_T_GROUP[PN_K]]), "
+                        f"PHASE_FLAG := ADR(PN_ANY_{phase}), ARMED := PN_T_ARMED[PN_K]);")
             out("END_CASE;")
             out.dedent()
             out("END_FOR;")
@@ -169,20 +169,20 @@ class OopStyle:
             return f"ADR({kind_expr}[{index_expr}])" if static else var
 
         if plain:
-            out(f"FOR K := 1 TO {len(plain)} DO")
+            out(f"FOR PN_K := 1 TO {len(plain)} DO")
             out.indent()
             if not static:
                 _allocate_arc(out)
-            parc = node("ARCS", "K", "PA")
-            out("IF ARC_KIND[K] = 1 THEN")
+            parc = node("PN_ARCS", "PN_K", "PN_PA")
+            out("IF PN_ARC_KIND[PN_K] = 1 THEN")
             out.indent()
-            out(f"transitions[ARC_T[K]].update(PARC := {parc}, PPLACE := ADR(places[ARC_P[K]]), "
-                f"WEIGHT := ARC_W[K], PGATE := 0);")
+            out(f"PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := {parc}, PPLACE := ADR(places[PN_ARC_P[PN_K]]), "
+                f"WEIGHT := PN_ARC_W[PN_K], PGATE := 0);")
             out.dedent()
             out("ELSE")
             out.indent()
-            out(f"transitions[ARC_T[K]].addChange(PARC := {parc}, PPLACE := ADR(places[ARC_P[K]]), "
-                f"DELTA := ARC_W[K]);")
+            out(f"PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := {parc}, PPLACE := ADR(places[PN_ARC_P[PN_K]]), "
+                f"DELTA := PN_ARC_W[PN_K]);")
             out.dedent()
             out("END_IF;")
             out.dedent()
@@ -192,31 +192,31 @@ class OopStyle:
             out.comment(f"{net.transitions[t].name}: arc from switchable monitor {net.places[p].name}, "
                         f"restricts while {switch} is TRUE")
             if static:
-                parc = f"ADR(ARCS[{k}])"
+                parc = f"ADR(PN_ARCS[{k}])"
             else:
                 _allocate_arc(out)
-                parc = "PA"
-            out(f"transitions[{t + 1}].update(PARC := {parc}, PPLACE := ADR(places[{p + 1}]), WEIGHT := {w}, "
+                parc = "PN_PA"
+            out(f"PN_TRANSITIONS[{t + 1}].update(PARC := {parc}, PPLACE := ADR(places[{p + 1}]), WEIGHT := {w}, "
                 f"PGATE := ADR({switch}));")
         if links:
-            out(f"FOR K := 1 TO {len(links)} DO")
+            out(f"FOR PN_K := 1 TO {len(links)} DO")
             out.indent()
             if not static:
-                out("PL := __NEW(PN_LINK);")
-                out("IF PL = 0 THEN")
+                out("PN_PL := __NEW(PN_LINK);")
+                out("IF PN_PL = 0 THEN")
                 out.indent()
-                out("ALLOC_FAULT := TRUE;")
+                out("PN_ALLOC_FAULT := TRUE;")
                 out("RETURN;")
                 out.dedent()
                 out("END_IF;")
-            plink = "ADR(LINKS[K])" if static else "PL"
-            out(f"places[LINK_P[K]].setArcs(PLINK := {plink}, PTRANS := ADR(transitions[LINK_T[K]]));")
+            plink = "ADR(PN_LINKS[PN_K])" if static else "PN_PL"
+            out(f"places[PN_LINK_P[PN_K]].setArcs(PLINK := {plink}, PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));")
             out.dedent()
             out("END_FOR;")
         out.dedent()
         out("END_IF;")
         if not static:
-            out("IF ALLOC_FAULT THEN")
+            out("IF PN_ALLOC_FAULT THEN")
             out.indent()
             out("RETURN;  (* the net could not be built: no scan runs *)")
             out.dedent()
@@ -224,11 +224,11 @@ class OopStyle:
 
 
 def _allocate_arc(out) -> None:
-    """``PA := __NEW(PN_ARC)``, leaving the link step with ALLOC_FAULT when the heap is full."""
-    out("PA := __NEW(PN_ARC);")
-    out("IF PA = 0 THEN")
+    """``PN_PA := __NEW(PN_ARC)``, leaving the link step with PN_ALLOC_FAULT when the heap is full."""
+    out("PN_PA := __NEW(PN_ARC);")
+    out("IF PN_PA = 0 THEN")
     out.indent()
-    out("ALLOC_FAULT := TRUE;")
+    out("PN_ALLOC_FAULT := TRUE;")
     out("RETURN;")
     out.dedent()
     out("END_IF;")

@@ -23,12 +23,16 @@ DINT_MAX = 2147483647
 # may have to be evaluated", so a quiescent scan tests one flag per group.
 GROUP_SIZE = 32
 
-# Names the generated coordination program needs for itself; net names yield to them.
-PROGRAM_RESERVED = ("M", "FAULT", "FAULT_COUNT", "OVERFLOW", "CAND", "MEM", "TMR", "TIMING",
-                    "CG_U", "CG_T", "CG_C", "ANY_U", "ANY_T", "ANY_C", "FAULT_PENDING", "READY", "K",
-                    "places", "transitions", "ARCS", "LINKS", "ARC_T", "ARC_P", "ARC_W", "ARC_KIND",
-                    "LINK_P", "LINK_T", "PA", "PL", "ALLOC_FAULT", "INIT_DONE", "M_INIT", "M0", "T_PHASE",
-                    "T_GROUP", "T_ARMED")
+# The program's interface: the names engineers read and wire, kept short and unprefixed.
+PROGRAM_INTERFACE = ("M", "places", "FAULT", "FAULT_COUNT", "OVERFLOW")
+# The program's own machinery carries the PN_ prefix, so it stays out of the net's way
+# (a net may well have a signal K or a request READY); net names yield to both.
+PROGRAM_INTERNAL = ("PN_K", "PN_CAND", "PN_MEM", "PN_TMR", "PN_TIMING", "PN_FAULT_PENDING",
+                    "PN_CG_U", "PN_CG_T", "PN_CG_C", "PN_ANY_U", "PN_ANY_T", "PN_ANY_C",
+                    "PN_TRANSITIONS", "PN_READY", "PN_ARCS", "PN_LINKS", "PN_PA", "PN_PL", "PN_ALLOC_FAULT",
+                    "PN_M_INIT", "PN_T_PHASE", "PN_T_GROUP", "PN_T_ARMED", "PN_ARC_T", "PN_ARC_P", "PN_ARC_W",
+                    "PN_ARC_KIND", "PN_LINK_P", "PN_LINK_T")
+PROGRAM_RESERVED = PROGRAM_INTERFACE + PROGRAM_INTERNAL
 # Names of the shipped library (POU and type names live in the project scope).
 LIBRARY_NAMES = ("PN_PLACE", "PN_TRANSITION", "PN_ARC", "PN_LINK", "PN_MARKING")
 
@@ -349,4 +353,4 @@ def is_switched(net, p: int) -> bool:
 
 
 __all__ = ["NetPlan", "InstancePlan", "Source", "plan_net", "program_name", "marking_type_for", "is_switched",
-           "GROUP_SIZE"]
+           "GROUP_SIZE", "PROGRAM_INTERFACE", "PROGRAM_INTERNAL", "PROGRAM_RESERVED"]

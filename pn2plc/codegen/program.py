@@ -37,7 +37,7 @@ def _mapping_skeleton(plan: NetPlan, style) -> dict:
             entry["signal"] = {"origin": src.origin, "path": src.expr}
         else:
             entry["delay_ms"] = t.delay_ms
-            entry["timer"] = f"TMR[{plan.timer_index[i]}]"
+            entry["timer"] = f"PN_TMR[{plan.timer_index[i]}]"
         transitions[t.name] = entry
     instances = {i.original: {"name": i.name, "type": i.type, "external": i.external, "call": i.call,
                               "line": None} for i in plan.instances}
@@ -75,16 +75,16 @@ def build_program(plan: NetPlan, style, header: str) -> tuple[iec.Pou, dict]:
     local.extend(svars.get("VAR", []))
     n_mem = len(mapping["_mem"])
     if n_mem:
-        local.append(iec.Variable("MEM", iec.Array(((1, n_mem),), BOOL), None,
+        local.append(iec.Variable("PN_MEM", iec.Array(((1, n_mem),), BOOL), None,
                                   "value of each watched input in the previous scan"))
     n_timed = len(plan.timer_index)
     if n_timed:
-        local.append(iec.Variable("TMR", iec.Array(((1, n_timed),), iec.Derived("TON")), None,
+        local.append(iec.Variable("PN_TMR", iec.Array(((1, n_timed),), iec.Derived("TON")), None,
                                   "one on-delay timer per timed transition"))
-        local.append(iec.Variable("TIMING", iec.Array(((1, n_timed),), BOOL), None, "timer running"))
+        local.append(iec.Variable("PN_TIMING", iec.Array(((1, n_timed),), BOOL), None, "timer running"))
     if n_u:
-        local.append(iec.Variable("FAULT_PENDING", BOOL, None))
-    local.append(iec.Variable("K", iec.Elementary("DINT")))
+        local.append(iec.Variable("PN_FAULT_PENDING", BOOL, None))
+    local.append(iec.Variable("PN_K", iec.Elementary("DINT")))
     lists = []
     if inputs:
         lists.append(iec.VarList("VAR_INPUT", tuple(inputs)))

@@ -47,11 +47,11 @@ class Lines:
 
 
 def group_flag(phase: str, group: int) -> str:
-    return f"CG_{phase}[{group}]"
+    return f"PN_CG_{phase}[{group}]"
 
 
 def any_flag(phase: str) -> str:
-    return f"ANY_{phase}"
+    return f"PN_ANY_{phase}"
 
 
 def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
@@ -71,12 +71,12 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
     # --- 0. pulses of the previous scan ----------------------------------------
     if plan.fault_index:
         out.comment("0. FAULT flags are TRUE for one scan only")
-        out("IF FAULT_PENDING THEN")
+        out("IF PN_FAULT_PENDING THEN")
         out.indent()
-        out("FAULT_PENDING := FALSE;")
-        out(f"FOR K := 1 TO {len(plan.fault_index)} DO")
+        out("PN_FAULT_PENDING := FALSE;")
+        out(f"FOR PN_K := 1 TO {len(plan.fault_index)} DO")
         out.indent()
-        out("FAULT[K] := FALSE;")
+        out("FAULT[PN_K] := FALSE;")
         out.dedent()
         out("END_FOR;")
         out.dedent()
@@ -88,12 +88,12 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
         out.comment("1. events: a changed signal, guard or switch marks the transitions it may fire")
     for start in range(0, len(watched), GROUP_SIZE):
         chunk = watched[start:start + GROUP_SIZE]
-        cond = " OR ".join(f"({plan.sources[s].expr} <> MEM[{mapping['_mem'][s]}])" for s in chunk)
+        cond = " OR ".join(f"({plan.sources[s].expr} <> PN_MEM[{mapping['_mem'][s]}])" for s in chunk)
         out(f"IF {cond} THEN")
         out.indent()
         for s in chunk:
             src = plan.sources[s]
-            mem = f"MEM[{mapping['_mem'][s]}]"
+            mem = f"PN_MEM[{mapping['_mem'][s]}]"
             out(f"IF {src.expr} <> {mem} THEN")
             out.indent()
             out(f"{mem} := {src.expr};")
@@ -134,19 +134,19 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
                 if tr.kind == TIMED:
                     k = plan.timer_index[t]
                     pt = format_duration(tr.delay_ms)
-                    entry["evaluate"] = out(f"IF {cand} OR TIMING[{k}] THEN")
+                    entry["evaluate"] = out(f"IF {cand} OR PN_TIMING[{k}] THEN")
                     out.indent()
                     out(f"{cand} := FALSE;")
-                    out(f"TIMING[{k}] := {style.enabled(plan, t)};")
-                    out(f"TMR[{k}](IN := TIMING[{k}], PT := {pt});")
-                    out(f"IF TMR[{k}].Q THEN")
+                    out(f"PN_TIMING[{k}] := {style.enabled(plan, t)};")
+                    out(f"PN_TMR[{k}](IN := PN_TIMING[{k}], PT := {pt});")
+                    out(f"IF PN_TMR[{k}].Q THEN")
                     out.indent()
-                    out(f"TMR[{k}](IN := FALSE, PT := {pt});")
-                    out(f"TIMING[{k}] := FALSE;")
+                    out(f"PN_TMR[{k}](IN := FALSE, PT := {pt});")
+                    out(f"PN_TIMING[{k}] := FALSE;")
                     fired(t)
                     out.dedent()
                     out("END_IF;")
-                    out(f"IF TIMING[{k}] THEN")
+                    out(f"IF PN_TIMING[{k}] THEN")
                     out.indent()
                     out(f"{group_flag(phase, g)} := TRUE;")
                     out(f"{any_flag(phase)} := TRUE;")
@@ -168,7 +168,7 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
                     f = plan.fault_index[t]
                     entry["fault"] = out(f"FAULT[{f}] := TRUE;")
                     out("FAULT_COUNT := FAULT_COUNT + 1;")
-                    out("FAULT_PENDING := TRUE;")
+                    out("PN_FAULT_PENDING := TRUE;")
                     out.dedent()
                     out("END_IF;")
                 elif tr.kind == UNCONTROLLABLE:  # level
@@ -228,7 +228,7 @@ def flag_declarations(plan: NetPlan) -> list:
         n = len(plan.groups(phase))
         if n:
             out.append((any_flag(phase), None, "TRUE"))
-            out.append((f"CG_{phase}", n, f"[{n}(TRUE)]" if n > 1 else "[TRUE]"))
+            out.append((f"PN_CG_{phase}", n, f"[{n}(TRUE)]" if n > 1 else "[TRUE]"))
     return out
 
 

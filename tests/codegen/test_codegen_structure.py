@@ -79,7 +79,7 @@ def test_flat_interface_conventions():
     assert "AX1 : AXIS;" in text
     assert "IF start OR (DRV1.NSERVICES > 0) THEN" in text and "DRV1(REQ_RUN := start);" in text
     assert "deliver : BOOL;" in decl[1]  # VAR_OUTPUT block
-    assert "TMR : ARRAY[1..1] OF TON;" in text
+    assert "PN_TMR : ARRAY[1..1] OF TON;" in text
 
 
 def test_mapping_lines_point_at_the_code():
@@ -135,8 +135,8 @@ def test_header_has_version_input_digest_and_options(tmp_path):
 def test_dynamic_alloc_uses_new_and_static_does_not():
     dyn = generate(reference_net(), target="st", style="oop", alloc="dynamic").files["CELL_COORDINATION.st"]
     sta = generate(reference_net(), target="st", style="oop").files["CELL_COORDINATION.st"]
-    assert b"__NEW(PN_ARC)" in dyn and b"ALLOC_FAULT" in dyn
-    assert b"__NEW" not in sta and b"ARCS : ARRAY[1.." in sta
+    assert b"__NEW(PN_ARC)" in dyn and b"PN_ALLOC_FAULT" in dyn
+    assert b"__NEW" not in sta and b"PN_ARCS : ARRAY[1.." in sta
 
 
 def test_switchable_monitor_gate_in_oop():
@@ -150,7 +150,7 @@ def test_arc_data_is_sparse():
     trs = [Transition(f"t{i}", pre={f"p{i}": 1, f"p{i + 1}": 1}, post={f"p{i + 2}": 1}) for i in range(100)]
     net = PetriNet("sparse", places, trs)
     text = generate(net, target="st", style="oop").files["SPARSE_COORDINATION.st"].decode()
-    size = int(re.search(r"ARC_T : ARRAY\[1\.\.(\d+)\]", text).group(1))
+    size = int(re.search(r"PN_ARC_T : ARRAY\[1\.\.(\d+)\]", text).group(1))
     assert size == sum(len(net.pre_arcs[t]) + len(net.change_arcs[t]) for t in range(100)) < 200 * 100
 
 
@@ -235,3 +235,55 @@ def test_library_fb_types_of_instances_are_shipped(tmp_path, monkeypatch):
     finally:
         library.fb_catalog.cache_clear()
         library.net_runtime.cache_clear()
+
+
+def _program_variables(project):
+    pou = project.project.pou(project.program)
+    return [v.name for vl in pou.var_lists for v in vl.variables]
+
+
+@pytest.mark.parametrize("target,style,alloc", COMBOS)
+def test_program_machinery_is_prefixed_and_listed(target, style, alloc):
+    """Every variable of the coordination program is interface, PN_-prefixed
+    machinery listed in PROGRAM_INTERNAL, or a name that comes from the net."""
+    from pn2plc.codegen.plan import PROGRAM_INTERFACE, PROGRAM_INTERNAL
+
+    project = generate(reference_net(), target=target, style=style, alloc=alloc)
+    m = project.mapping
+    from_net = ({i["name"] for i in m["inputs"]} | {t["request"] for t in m["transitions"].values() if "request" in t}
+                | {i["name"] for i in m["instances"].values()})
+    for name in _program_variables(project):
+        if name in from_net or name in PROGRAM_INTERFACE:
+            continue
+        assert name.startswith("PN_") and name in PROGRAM_INTERNAL, name
+
+
+@pytest.mark.parametrize("target,style,alloc", COMBOS)
+def test_net_names_like_the_old_machinery_names_are_kept(target, style, alloc):
+    """A signal K, a request READY or an instance MEM keep their names: the
+    program's own variables are prefixed and cannot clash with them."""
+    places = [Place("a", 1), Place("b")]
+    transitions = [Transition("READY", pre={"a": 1}, post={"b": 1}, guard="CAND", request="MEM.REQ"),
+                   Transition("back", kind="uncontrollable", signal="K", pre={"b": 1}, post={"a": 1}),
+                   Transition("wait", kind="timed", delay_ms=10, pre={"b": 1}, post={"b": 1}),
+                   Transition("transitions", pre={"a": 1}, post={"a": 1}, guard="TMR")]
+    net = PetriNet("plain", places, transitions, instances={"MEM": {"type": "VALVE"}})
+    project = generate(net, target=target, style=style, alloc=alloc)
+    m = project.mapping
+    assert sorted(i["name"] for i in m["inputs"]) == ["CAND", "K", "TMR"]
+    assert m["transitions"]["READY"]["request"] == "READY"
+    assert m["transitions"]["transitions"]["request"] == "transitions"
+    assert m["instances"]["MEM"]["name"] == "MEM"
+    names = [n.upper() for n in _program_variables(project)]
+    assert len(names) == len(set(names))
+
+
+def test_report_lists_every_rename():
+    project = generate(hostile_names_net(), target="st", style="flat")
+    report = project.report
+    for entry in project.mapping["inputs"]:
+        if entry["name"] != entry["original"]:
+            assert f"input {entry['original']!r} -> {entry['name']}" in report
+    assert "request of 'IF' -> IF_REQ" in report
+    assert "input 'FAULT' -> FAULT_2" in report
+    assert "names changed" not in generate(reference_net(), target="st", style="flat").report

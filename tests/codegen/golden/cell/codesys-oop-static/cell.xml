@@ -918,7 +918,7 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of start</xhtml>
               </documentation>
             </variable>
-            <variable name="transitions">
+            <variable name="PN_TRANSITIONS">
               <type>
                 <array>
                   <dimension lower="1" upper="5" />
@@ -928,7 +928,7 @@ END_VAR</xhtml>
                 </array>
               </type>
             </variable>
-            <variable name="ANY_U">
+            <variable name="PN_ANY_U">
               <type>
                 <BOOL />
               </type>
@@ -936,7 +936,7 @@ END_VAR</xhtml>
                 <simpleValue value="TRUE" />
               </initialValue>
             </variable>
-            <variable name="CG_U">
+            <variable name="PN_CG_U">
               <type>
                 <array>
                   <dimension lower="1" upper="1" />
@@ -951,7 +951,7 @@ END_VAR</xhtml>
                 </arrayValue>
               </initialValue>
             </variable>
-            <variable name="ANY_T">
+            <variable name="PN_ANY_T">
               <type>
                 <BOOL />
               </type>
@@ -959,7 +959,7 @@ END_VAR</xhtml>
                 <simpleValue value="TRUE" />
               </initialValue>
             </variable>
-            <variable name="CG_T">
+            <variable name="PN_CG_T">
               <type>
                 <array>
                   <dimension lower="1" upper="1" />
@@ -974,7 +974,7 @@ END_VAR</xhtml>
                 </arrayValue>
               </initialValue>
             </variable>
-            <variable name="ANY_C">
+            <variable name="PN_ANY_C">
               <type>
                 <BOOL />
               </type>
@@ -982,7 +982,7 @@ END_VAR</xhtml>
                 <simpleValue value="TRUE" />
               </initialValue>
             </variable>
-            <variable name="CG_C">
+            <variable name="PN_CG_C">
               <type>
                 <array>
                   <dimension lower="1" upper="1" />
@@ -997,7 +997,7 @@ END_VAR</xhtml>
                 </arrayValue>
               </initialValue>
             </variable>
-            <variable name="READY">
+            <variable name="PN_READY">
               <type>
                 <BOOL />
               </type>
@@ -1005,7 +1005,7 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> the arc lists are built</xhtml>
               </documentation>
             </variable>
-            <variable name="ARCS">
+            <variable name="PN_ARCS">
               <type>
                 <array>
                   <dimension lower="1" upper="22" />
@@ -1018,7 +1018,7 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> arc list nodes</xhtml>
               </documentation>
             </variable>
-            <variable name="LINKS">
+            <variable name="PN_LINKS">
               <type>
                 <array>
                   <dimension lower="1" upper="6" />
@@ -1031,7 +1031,7 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> consumer list nodes</xhtml>
               </documentation>
             </variable>
-            <variable name="MEM">
+            <variable name="PN_MEM">
               <type>
                 <array>
                   <dimension lower="1" upper="4" />
@@ -1044,7 +1044,7 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> value of each watched input in the previous scan</xhtml>
               </documentation>
             </variable>
-            <variable name="TMR">
+            <variable name="PN_TMR">
               <type>
                 <array>
                   <dimension lower="1" upper="1" />
@@ -1057,7 +1057,7 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> one on-delay timer per timed transition</xhtml>
               </documentation>
             </variable>
-            <variable name="TIMING">
+            <variable name="PN_TIMING">
               <type>
                 <array>
                   <dimension lower="1" upper="1" />
@@ -1070,19 +1070,19 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> timer running</xhtml>
               </documentation>
             </variable>
-            <variable name="FAULT_PENDING">
+            <variable name="PN_FAULT_PENDING">
               <type>
                 <BOOL />
               </type>
             </variable>
-            <variable name="K">
+            <variable name="PN_K">
               <type>
                 <DINT />
               </type>
             </variable>
           </localVars>
           <localVars constant="true">
-            <variable name="M_INIT">
+            <variable name="PN_M_INIT">
               <type>
                 <array>
                   <dimension lower="1" upper="6" />
@@ -1102,7 +1102,7 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> initial marking</xhtml>
               </documentation>
             </variable>
-            <variable name="T_PHASE">
+            <variable name="PN_T_PHASE">
               <type>
                 <array>
                   <dimension lower="1" upper="5" />
@@ -1124,7 +1124,7 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> 1 uncontrollable, 2 timed, 3 controllable</xhtml>
               </documentation>
             </variable>
-            <variable name="T_GROUP">
+            <variable name="PN_T_GROUP">
               <type>
                 <array>
                   <dimension lower="1" upper="5" />
@@ -1139,7 +1139,7 @@ END_VAR</xhtml>
                 </arrayValue>
               </initialValue>
             </variable>
-            <variable name="T_ARMED">
+            <variable name="PN_T_ARMED">
               <type>
                 <array>
                   <dimension lower="1" upper="5" />
@@ -1156,7 +1156,7 @@ END_VAR</xhtml>
                 </arrayValue>
               </initialValue>
             </variable>
-            <variable name="ARC_T">
+            <variable name="PN_ARC_T">
               <type>
                 <array>
                   <dimension lower="1" upper="21" />
@@ -1175,7 +1175,7 @@ END_VAR</xhtml>
                 </arrayValue>
               </initialValue>
             </variable>
-            <variable name="ARC_P">
+            <variable name="PN_ARC_P">
               <type>
                 <array>
                   <dimension lower="1" upper="21" />
@@ -1208,7 +1208,7 @@ END_VAR</xhtml>
                 </arrayValue>
               </initialValue>
             </variable>
-            <variable name="ARC_W">
+            <variable name="PN_ARC_W">
               <type>
                 <array>
                   <dimension lower="1" upper="21" />
@@ -1241,7 +1241,7 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> enabling: Pre weight; firing: Post - Pre</xhtml>
               </documentation>
             </variable>
-            <variable name="ARC_KIND">
+            <variable name="PN_ARC_KIND">
               <type>
                 <array>
                   <dimension lower="1" upper="21" />
@@ -1268,7 +1268,7 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> 1 enabling, 2 firing</xhtml>
               </documentation>
             </variable>
-            <variable name="LINK_P">
+            <variable name="PN_LINK_P">
               <type>
                 <array>
                   <dimension lower="1" upper="6" />
@@ -1287,7 +1287,7 @@ END_VAR</xhtml>
                 </arrayValue>
               </initialValue>
             </variable>
-            <variable name="LINK_T">
+            <variable name="PN_LINK_T">
               <type>
                 <array>
                   <dimension lower="1" upper="6" />
@@ -1318,75 +1318,75 @@ END_VAR</xhtml>
         <body>
           <ST>
             <xhtml xmlns="http://www.w3.org/1999/xhtml">(* first scan: link places and transitions (arc lists from the constant tables) *)
-IF NOT READY THEN
-    READY := TRUE;
-    FOR K := 1 TO 6 DO
-        places[K].setInitialMarking(M0 := M_INIT[K], MAX_MARKING := 2147483647);
+IF NOT PN_READY THEN
+    PN_READY := TRUE;
+    FOR PN_K := 1 TO 6 DO
+        places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 2147483647);
     END_FOR;
-    FOR K := 1 TO 5 DO
-        CASE T_PHASE[K] OF
-        1: transitions[K].setArcs(GROUP_FLAG := ADR(CG_U[T_GROUP[K]]), PHASE_FLAG := ADR(ANY_U), ARMED := T_ARMED[K]);
-        2: transitions[K].setArcs(GROUP_FLAG := ADR(CG_T[T_GROUP[K]]), PHASE_FLAG := ADR(ANY_T), ARMED := T_ARMED[K]);
-        3: transitions[K].setArcs(GROUP_FLAG := ADR(CG_C[T_GROUP[K]]), PHASE_FLAG := ADR(ANY_C), ARMED := T_ARMED[K]);
+    FOR PN_K := 1 TO 5 DO
+        CASE PN_T_PHASE[PN_K] OF
+        1: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_U[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_U), ARMED := PN_T_ARMED[PN_K]);
+        2: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_T[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_T), ARMED := PN_T_ARMED[PN_K]);
+        3: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_C[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_C), ARMED := PN_T_ARMED[PN_K]);
         END_CASE;
     END_FOR;
-    FOR K := 1 TO 21 DO
-        IF ARC_KIND[K] = 1 THEN
-            transitions[ARC_T[K]].update(PARC := ADR(ARCS[K]), PPLACE := ADR(places[ARC_P[K]]), WEIGHT := ARC_W[K], PGATE := 0);
+    FOR PN_K := 1 TO 21 DO
+        IF PN_ARC_KIND[PN_K] = 1 THEN
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(places[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
         ELSE
-            transitions[ARC_T[K]].addChange(PARC := ADR(ARCS[K]), PPLACE := ADR(places[ARC_P[K]]), DELTA := ARC_W[K]);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(places[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
         END_IF;
     END_FOR;
     (* start: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
-    transitions[1].update(PARC := ADR(ARCS[22]), PPLACE := ADR(places[6]), WEIGHT := 1, PGATE := ADR(POWER));
-    FOR K := 1 TO 6 DO
-        places[LINK_P[K]].setArcs(PLINK := ADR(LINKS[K]), PTRANS := ADR(transitions[LINK_T[K]]));
+    PN_TRANSITIONS[1].update(PARC := ADR(PN_ARCS[22]), PPLACE := ADR(places[6]), WEIGHT := 1, PGATE := ADR(POWER));
+    FOR PN_K := 1 TO 6 DO
+        places[PN_LINK_P[PN_K]].setArcs(PLINK := ADR(PN_LINKS[PN_K]), PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
     END_FOR;
 END_IF;
 (* 0. FAULT flags are TRUE for one scan only *)
-IF FAULT_PENDING THEN
-    FAULT_PENDING := FALSE;
-    FOR K := 1 TO 2 DO
-        FAULT[K] := FALSE;
+IF PN_FAULT_PENDING THEN
+    PN_FAULT_PENDING := FALSE;
+    FOR PN_K := 1 TO 2 DO
+        FAULT[PN_K] := FALSE;
     END_FOR;
 END_IF;
 (* 1. events: a changed signal, guard or switch marks the transitions it may fire *)
-IF (DRV1.RUNOK &lt;&gt; MEM[1]) OR (LOW &lt;&gt; MEM[2]) OR (GO &lt;&gt; MEM[3]) OR (POWER &lt;&gt; MEM[4]) THEN
-    IF DRV1.RUNOK &lt;&gt; MEM[1] THEN
-        MEM[1] := DRV1.RUNOK;
+IF (DRV1.RUNOK &lt;&gt; PN_MEM[1]) OR (LOW &lt;&gt; PN_MEM[2]) OR (GO &lt;&gt; PN_MEM[3]) OR (POWER &lt;&gt; PN_MEM[4]) THEN
+    IF DRV1.RUNOK &lt;&gt; PN_MEM[1] THEN
+        PN_MEM[1] := DRV1.RUNOK;
         IF DRV1.RUNOK THEN
-            transitions[2].markCandidate();
+            PN_TRANSITIONS[2].markCandidate();
         END_IF;
     END_IF;
-    IF LOW &lt;&gt; MEM[2] THEN
-        MEM[2] := LOW;
+    IF LOW &lt;&gt; PN_MEM[2] THEN
+        PN_MEM[2] := LOW;
         IF LOW THEN
-            transitions[4].markCandidate();
+            PN_TRANSITIONS[4].markCandidate();
         END_IF;
     END_IF;
-    IF GO &lt;&gt; MEM[3] THEN
-        MEM[3] := GO;
+    IF GO &lt;&gt; PN_MEM[3] THEN
+        PN_MEM[3] := GO;
         IF GO THEN
-            transitions[1].markCandidate();
+            PN_TRANSITIONS[1].markCandidate();
         END_IF;
     END_IF;
-    IF POWER &lt;&gt; MEM[4] THEN
-        MEM[4] := POWER;
+    IF POWER &lt;&gt; PN_MEM[4] THEN
+        PN_MEM[4] := POWER;
         IF NOT POWER THEN
-            transitions[1].markCandidate();
+            PN_TRANSITIONS[1].markCandidate();
         END_IF;
     END_IF;
 END_IF;
 (* 2. uncontrollable phase: triggered and enabled fires; a rising edge that finds the transition disabled is a FAULT *)
-IF ANY_U THEN
-    ANY_U := FALSE;
-    IF CG_U[1] THEN
-        CG_U[1] := FALSE;
+IF PN_ANY_U THEN
+    PN_ANY_U := FALSE;
+    IF PN_CG_U[1] THEN
+        PN_CG_U[1] := FALSE;
         (* t2 finish [uncontrollable, priority 1, rising DRV1.RUNOK]: pre busy*1; post done*1, mon_cap*1 *)
-        IF transitions[2].CANDIDATE THEN
-            transitions[2].CANDIDATE := FALSE;
-            IF transitions[2].enabled() THEN
-                IF transitions[2].fire() THEN
+        IF PN_TRANSITIONS[2].CANDIDATE THEN
+            PN_TRANSITIONS[2].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[2].enabled() THEN
+                IF PN_TRANSITIONS[2].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -1394,15 +1394,15 @@ IF ANY_U THEN
             ELSE
                 FAULT[1] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t4 refill [uncontrollable, priority 3, level LOW]: pre stock*2; post idle*1 *)
-        IF transitions[4].CANDIDATE THEN
-            transitions[4].CANDIDATE := FALSE;
-            IF LOW AND transitions[4].enabled() THEN
-                IF transitions[4].fire() THEN
-                    transitions[4].markCandidate();
+        IF PN_TRANSITIONS[4].CANDIDATE THEN
+            PN_TRANSITIONS[4].CANDIDATE := FALSE;
+            IF LOW AND PN_TRANSITIONS[4].enabled() THEN
+                IF PN_TRANSITIONS[4].fire() THEN
+                    PN_TRANSITIONS[4].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -1412,45 +1412,45 @@ IF ANY_U THEN
     END_IF;
 END_IF;
 (* 3. timed phase: on-delay timer per transition, IN := enabled *)
-IF ANY_T THEN
-    ANY_T := FALSE;
-    IF CG_T[1] THEN
-        CG_T[1] := FALSE;
+IF PN_ANY_T THEN
+    PN_ANY_T := FALSE;
+    IF PN_CG_T[1] THEN
+        PN_CG_T[1] := FALSE;
         (* t3 cool [timed, priority 2, delay T#50ms]: pre done*1; post idle*1, mon_power*1 *)
-        IF transitions[3].CANDIDATE OR TIMING[1] THEN
-            transitions[3].CANDIDATE := FALSE;
-            TIMING[1] := transitions[3].enabled();
-            TMR[1](IN := TIMING[1], PT := T#50ms);
-            IF TMR[1].Q THEN
-                TMR[1](IN := FALSE, PT := T#50ms);
-                TIMING[1] := FALSE;
-                IF transitions[3].fire() THEN
-                    transitions[3].markCandidate();
+        IF PN_TRANSITIONS[3].CANDIDATE OR PN_TIMING[1] THEN
+            PN_TRANSITIONS[3].CANDIDATE := FALSE;
+            PN_TIMING[1] := PN_TRANSITIONS[3].enabled();
+            PN_TMR[1](IN := PN_TIMING[1], PT := T#50ms);
+            IF PN_TMR[1].Q THEN
+                PN_TMR[1](IN := FALSE, PT := T#50ms);
+                PN_TIMING[1] := FALSE;
+                IF PN_TRANSITIONS[3].fire() THEN
+                    PN_TRANSITIONS[3].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             END_IF;
-            IF TIMING[1] THEN
-                CG_T[1] := TRUE;
-                ANY_T := TRUE;
+            IF PN_TIMING[1] THEN
+                PN_CG_T[1] := TRUE;
+                PN_ANY_T := TRUE;
             END_IF;
         END_IF;
     END_IF;
 END_IF;
 (* 4. controllable phase: one pass in priority order; a firing pulses its request *)
-IF ANY_C THEN
-    ANY_C := FALSE;
-    IF CG_C[1] THEN
-        CG_C[1] := FALSE;
+IF PN_ANY_C THEN
+    PN_ANY_C := FALSE;
+    IF PN_CG_C[1] THEN
+        PN_CG_C[1] := FALSE;
         (* t5 deliver [controllable, priority -1]: pre done*1; post stock*3, mon_power*1 *)
-        IF transitions[5].CANDIDATE THEN
-            transitions[5].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[5].CANDIDATE THEN
+            PN_TRANSITIONS[5].CANDIDATE := FALSE;
             deliver := FALSE;
-            IF transitions[5].enabled() THEN
-                IF transitions[5].fire() THEN
+            IF PN_TRANSITIONS[5].enabled() THEN
+                IF PN_TRANSITIONS[5].fire() THEN
                     deliver := TRUE;
-                    transitions[5].markCandidate();
+                    PN_TRANSITIONS[5].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -1458,13 +1458,13 @@ IF ANY_C THEN
             END_IF;
         END_IF;
         (* t1 start [controllable, priority 0, guard GO]: pre idle*1, mon_cap*1, mon_power*1; post busy*1 *)
-        IF transitions[1].CANDIDATE THEN
-            transitions[1].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[1].CANDIDATE THEN
+            PN_TRANSITIONS[1].CANDIDATE := FALSE;
             start := FALSE;
-            IF GO AND transitions[1].enabled() THEN
-                IF transitions[1].fire() THEN
+            IF GO AND PN_TRANSITIONS[1].enabled() THEN
+                IF PN_TRANSITIONS[1].fire() THEN
                     start := TRUE;
-                    transitions[1].markCandidate();
+                    PN_TRANSITIONS[1].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -1504,33 +1504,33 @@ VAR
     DRV1 : DRIVE := (PTAXIS := ADR(AX1), SPEED := 1500);
     AX1 : AXIS;
     start : BOOL; (* request of start *)
-    transitions : ARRAY[1..5] OF PN_TRANSITION;
-    ANY_U : BOOL := TRUE;
-    CG_U : ARRAY[1..1] OF BOOL := [TRUE];
-    ANY_T : BOOL := TRUE;
-    CG_T : ARRAY[1..1] OF BOOL := [TRUE];
-    ANY_C : BOOL := TRUE;
-    CG_C : ARRAY[1..1] OF BOOL := [TRUE];
-    READY : BOOL; (* the arc lists are built *)
-    ARCS : ARRAY[1..22] OF PN_ARC; (* arc list nodes *)
-    LINKS : ARRAY[1..6] OF PN_LINK; (* consumer list nodes *)
-    MEM : ARRAY[1..4] OF BOOL; (* value of each watched input in the previous scan *)
-    TMR : ARRAY[1..1] OF TON; (* one on-delay timer per timed transition *)
-    TIMING : ARRAY[1..1] OF BOOL; (* timer running *)
-    FAULT_PENDING : BOOL;
-    K : DINT;
+    PN_TRANSITIONS : ARRAY[1..5] OF PN_TRANSITION;
+    PN_ANY_U : BOOL := TRUE;
+    PN_CG_U : ARRAY[1..1] OF BOOL := [TRUE];
+    PN_ANY_T : BOOL := TRUE;
+    PN_CG_T : ARRAY[1..1] OF BOOL := [TRUE];
+    PN_ANY_C : BOOL := TRUE;
+    PN_CG_C : ARRAY[1..1] OF BOOL := [TRUE];
+    PN_READY : BOOL; (* the arc lists are built *)
+    PN_ARCS : ARRAY[1..22] OF PN_ARC; (* arc list nodes *)
+    PN_LINKS : ARRAY[1..6] OF PN_LINK; (* consumer list nodes *)
+    PN_MEM : ARRAY[1..4] OF BOOL; (* value of each watched input in the previous scan *)
+    PN_TMR : ARRAY[1..1] OF TON; (* one on-delay timer per timed transition *)
+    PN_TIMING : ARRAY[1..1] OF BOOL; (* timer running *)
+    PN_FAULT_PENDING : BOOL;
+    PN_K : DINT;
 END_VAR
 VAR CONSTANT
-    M_INIT : ARRAY[1..6] OF DINT := [2, 3(0), 2(1)]; (* initial marking *)
-    T_PHASE : ARRAY[1..5] OF SINT := [3, 1, 2, 1, 3]; (* 1 uncontrollable, 2 timed, 3 controllable *)
-    T_GROUP : ARRAY[1..5] OF DINT := [5(1)];
-    T_ARMED : ARRAY[1..5] OF BOOL := [TRUE, FALSE, 3(TRUE)];
-    ARC_T : ARRAY[1..21] OF DINT := [6(1), 4(2), 4(3), 3(4), 4(5)];
-    ARC_P : ARRAY[1..21] OF DINT := [1, 5, 1, 2, 5, 6, 2(2), 3, 5, 3, 1, 3, 6, 4, 1, 4, 2(3), 4, 6];
-    ARC_W : ARRAY[1..21] OF DINT := [2(1), -1, 1, 2(-1), 1, -1, 4(1), -1, 1, 2, 1, -2, 1, -1, 3, 1]; (* enabling: Pre weight; firing: Post - Pre *)
-    ARC_KIND : ARRAY[1..21] OF SINT := [2(1), 4(2), 1, 3(2), 1, 3(2), 1, 2(2), 1, 3(2)]; (* 1 enabling, 2 firing *)
-    LINK_P : ARRAY[1..6] OF DINT := [1, 2(3), 4, 5, 6];
-    LINK_T : ARRAY[1..6] OF DINT := [1, 3, 5, 4, 2(1)];
+    PN_M_INIT : ARRAY[1..6] OF DINT := [2, 3(0), 2(1)]; (* initial marking *)
+    PN_T_PHASE : ARRAY[1..5] OF SINT := [3, 1, 2, 1, 3]; (* 1 uncontrollable, 2 timed, 3 controllable *)
+    PN_T_GROUP : ARRAY[1..5] OF DINT := [5(1)];
+    PN_T_ARMED : ARRAY[1..5] OF BOOL := [TRUE, FALSE, 3(TRUE)];
+    PN_ARC_T : ARRAY[1..21] OF DINT := [6(1), 4(2), 4(3), 3(4), 4(5)];
+    PN_ARC_P : ARRAY[1..21] OF DINT := [1, 5, 1, 2, 5, 6, 2(2), 3, 5, 3, 1, 3, 6, 4, 1, 4, 2(3), 4, 6];
+    PN_ARC_W : ARRAY[1..21] OF DINT := [2(1), -1, 1, 2(-1), 1, -1, 4(1), -1, 1, 2, 1, -2, 1, -1, 3, 1]; (* enabling: Pre weight; firing: Post - Pre *)
+    PN_ARC_KIND : ARRAY[1..21] OF SINT := [2(1), 4(2), 1, 3(2), 1, 3(2), 1, 2(2), 1, 3(2)]; (* 1 enabling, 2 firing *)
+    PN_LINK_P : ARRAY[1..6] OF DINT := [1, 2(3), 4, 5, 6];
+    PN_LINK_T : ARRAY[1..6] OF DINT := [1, 3, 5, 4, 2(1)];
 END_VAR</xhtml>
             </InterfaceAsPlainText>
           </data>

@@ -124,7 +124,7 @@
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of start</xhtml>
               </documentation>
             </variable>
-            <variable name="CAND">
+            <variable name="PN_CAND">
               <type>
                 <array>
                   <dimension lower="1" upper="5" />
@@ -144,7 +144,7 @@
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> candidate flags: evaluate this transition in this scan</xhtml>
               </documentation>
             </variable>
-            <variable name="ANY_U">
+            <variable name="PN_ANY_U">
               <type>
                 <BOOL />
               </type>
@@ -152,7 +152,7 @@
                 <simpleValue value="TRUE" />
               </initialValue>
             </variable>
-            <variable name="CG_U">
+            <variable name="PN_CG_U">
               <type>
                 <array>
                   <dimension lower="1" upper="1" />
@@ -167,7 +167,7 @@
                 </arrayValue>
               </initialValue>
             </variable>
-            <variable name="ANY_T">
+            <variable name="PN_ANY_T">
               <type>
                 <BOOL />
               </type>
@@ -175,7 +175,7 @@
                 <simpleValue value="TRUE" />
               </initialValue>
             </variable>
-            <variable name="CG_T">
+            <variable name="PN_CG_T">
               <type>
                 <array>
                   <dimension lower="1" upper="1" />
@@ -190,7 +190,7 @@
                 </arrayValue>
               </initialValue>
             </variable>
-            <variable name="ANY_C">
+            <variable name="PN_ANY_C">
               <type>
                 <BOOL />
               </type>
@@ -198,7 +198,7 @@
                 <simpleValue value="TRUE" />
               </initialValue>
             </variable>
-            <variable name="CG_C">
+            <variable name="PN_CG_C">
               <type>
                 <array>
                   <dimension lower="1" upper="1" />
@@ -213,7 +213,7 @@
                 </arrayValue>
               </initialValue>
             </variable>
-            <variable name="MEM">
+            <variable name="PN_MEM">
               <type>
                 <array>
                   <dimension lower="1" upper="4" />
@@ -226,7 +226,7 @@
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> value of each watched input in the previous scan</xhtml>
               </documentation>
             </variable>
-            <variable name="TMR">
+            <variable name="PN_TMR">
               <type>
                 <array>
                   <dimension lower="1" upper="1" />
@@ -239,7 +239,7 @@
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> one on-delay timer per timed transition</xhtml>
               </documentation>
             </variable>
-            <variable name="TIMING">
+            <variable name="PN_TIMING">
               <type>
                 <array>
                   <dimension lower="1" upper="1" />
@@ -252,12 +252,12 @@
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> timer running</xhtml>
               </documentation>
             </variable>
-            <variable name="FAULT_PENDING">
+            <variable name="PN_FAULT_PENDING">
               <type>
                 <BOOL />
               </type>
             </variable>
-            <variable name="K">
+            <variable name="PN_K">
               <type>
                 <DINT />
               </type>
@@ -274,55 +274,55 @@
         <body>
           <ST>
             <xhtml xmlns="http://www.w3.org/1999/xhtml">(* 0. FAULT flags are TRUE for one scan only *)
-IF FAULT_PENDING THEN
-    FAULT_PENDING := FALSE;
-    FOR K := 1 TO 2 DO
-        FAULT[K] := FALSE;
+IF PN_FAULT_PENDING THEN
+    PN_FAULT_PENDING := FALSE;
+    FOR PN_K := 1 TO 2 DO
+        FAULT[PN_K] := FALSE;
     END_FOR;
 END_IF;
 (* 1. events: a changed signal, guard or switch marks the transitions it may fire *)
-IF (DRV1.RUNOK &lt;&gt; MEM[1]) OR (LOW &lt;&gt; MEM[2]) OR (GO &lt;&gt; MEM[3]) OR (POWER &lt;&gt; MEM[4]) THEN
-    IF DRV1.RUNOK &lt;&gt; MEM[1] THEN
-        MEM[1] := DRV1.RUNOK;
+IF (DRV1.RUNOK &lt;&gt; PN_MEM[1]) OR (LOW &lt;&gt; PN_MEM[2]) OR (GO &lt;&gt; PN_MEM[3]) OR (POWER &lt;&gt; PN_MEM[4]) THEN
+    IF DRV1.RUNOK &lt;&gt; PN_MEM[1] THEN
+        PN_MEM[1] := DRV1.RUNOK;
         IF DRV1.RUNOK THEN
-            CAND[2] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[2] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF LOW &lt;&gt; MEM[2] THEN
-        MEM[2] := LOW;
+    IF LOW &lt;&gt; PN_MEM[2] THEN
+        PN_MEM[2] := LOW;
         IF LOW THEN
-            CAND[4] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[4] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF GO &lt;&gt; MEM[3] THEN
-        MEM[3] := GO;
+    IF GO &lt;&gt; PN_MEM[3] THEN
+        PN_MEM[3] := GO;
         IF GO THEN
-            CAND[1] := TRUE;
-            CG_C[1] := TRUE;
-            ANY_C := TRUE;
+            PN_CAND[1] := TRUE;
+            PN_CG_C[1] := TRUE;
+            PN_ANY_C := TRUE;
         END_IF;
     END_IF;
-    IF POWER &lt;&gt; MEM[4] THEN
-        MEM[4] := POWER;
+    IF POWER &lt;&gt; PN_MEM[4] THEN
+        PN_MEM[4] := POWER;
         IF NOT POWER THEN
-            CAND[1] := TRUE;
-            CG_C[1] := TRUE;
-            ANY_C := TRUE;
+            PN_CAND[1] := TRUE;
+            PN_CG_C[1] := TRUE;
+            PN_ANY_C := TRUE;
         END_IF;
     END_IF;
 END_IF;
 (* 2. uncontrollable phase: triggered and enabled fires; a rising edge that finds the transition disabled is a FAULT *)
-IF ANY_U THEN
-    ANY_U := FALSE;
-    IF CG_U[1] THEN
-        CG_U[1] := FALSE;
+IF PN_ANY_U THEN
+    PN_ANY_U := FALSE;
+    IF PN_CG_U[1] THEN
+        PN_CG_U[1] := FALSE;
         (* t2 finish [uncontrollable, priority 1, rising DRV1.RUNOK]: pre busy*1; post done*1, mon_cap*1 *)
-        IF CAND[2] THEN
-            CAND[2] := FALSE;
+        IF PN_CAND[2] THEN
+            PN_CAND[2] := FALSE;
             IF (M[2] &gt;= 1) THEN
                 IF (M[3] &gt; 2147483646) OR (M[5] &gt; 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
@@ -331,23 +331,23 @@ IF ANY_U THEN
                     M[2] := M[2] - 1;
                     M[3] := M[3] + 1;
                     M[5] := M[5] + 1;
-                    CAND[3] := TRUE;
-                    CAND[5] := TRUE;
-                    CAND[1] := TRUE;
-                    CG_T[1] := TRUE;
-                    CG_C[1] := TRUE;
-                    ANY_T := TRUE;
-                    ANY_C := TRUE;
+                    PN_CAND[3] := TRUE;
+                    PN_CAND[5] := TRUE;
+                    PN_CAND[1] := TRUE;
+                    PN_CG_T[1] := TRUE;
+                    PN_CG_C[1] := TRUE;
+                    PN_ANY_T := TRUE;
+                    PN_ANY_C := TRUE;
                 END_IF;
             ELSE
                 FAULT[1] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t4 refill [uncontrollable, priority 3, level LOW]: pre stock*2; post idle*1 *)
-        IF CAND[4] THEN
-            CAND[4] := FALSE;
+        IF PN_CAND[4] THEN
+            PN_CAND[4] := FALSE;
             IF LOW AND (M[4] &gt;= 2) THEN
                 IF (M[1] &gt; 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
@@ -355,30 +355,30 @@ IF ANY_U THEN
                 ELSE
                     M[1] := M[1] + 1;
                     M[4] := M[4] - 2;
-                    CAND[4] := TRUE;
-                    CAND[1] := TRUE;
-                    CG_U[1] := TRUE;
-                    CG_C[1] := TRUE;
-                    ANY_U := TRUE;
-                    ANY_C := TRUE;
+                    PN_CAND[4] := TRUE;
+                    PN_CAND[1] := TRUE;
+                    PN_CG_U[1] := TRUE;
+                    PN_CG_C[1] := TRUE;
+                    PN_ANY_U := TRUE;
+                    PN_ANY_C := TRUE;
                 END_IF;
             END_IF;
         END_IF;
     END_IF;
 END_IF;
 (* 3. timed phase: on-delay timer per transition, IN := enabled *)
-IF ANY_T THEN
-    ANY_T := FALSE;
-    IF CG_T[1] THEN
-        CG_T[1] := FALSE;
+IF PN_ANY_T THEN
+    PN_ANY_T := FALSE;
+    IF PN_CG_T[1] THEN
+        PN_CG_T[1] := FALSE;
         (* t3 cool [timed, priority 2, delay T#50ms]: pre done*1; post idle*1, mon_power*1 *)
-        IF CAND[3] OR TIMING[1] THEN
-            CAND[3] := FALSE;
-            TIMING[1] := (M[3] &gt;= 1);
-            TMR[1](IN := TIMING[1], PT := T#50ms);
-            IF TMR[1].Q THEN
-                TMR[1](IN := FALSE, PT := T#50ms);
-                TIMING[1] := FALSE;
+        IF PN_CAND[3] OR PN_TIMING[1] THEN
+            PN_CAND[3] := FALSE;
+            PN_TIMING[1] := (M[3] &gt;= 1);
+            PN_TMR[1](IN := PN_TIMING[1], PT := T#50ms);
+            IF PN_TMR[1].Q THEN
+                PN_TMR[1](IN := FALSE, PT := T#50ms);
+                PN_TIMING[1] := FALSE;
                 IF (M[1] &gt; 2147483646) OR (M[6] &gt; 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -386,29 +386,29 @@ IF ANY_T THEN
                     M[1] := M[1] + 1;
                     M[3] := M[3] - 1;
                     M[6] := M[6] + 1;
-                    CAND[3] := TRUE;
-                    CAND[1] := TRUE;
-                    CG_T[1] := TRUE;
-                    CG_C[1] := TRUE;
-                    ANY_T := TRUE;
-                    ANY_C := TRUE;
+                    PN_CAND[3] := TRUE;
+                    PN_CAND[1] := TRUE;
+                    PN_CG_T[1] := TRUE;
+                    PN_CG_C[1] := TRUE;
+                    PN_ANY_T := TRUE;
+                    PN_ANY_C := TRUE;
                 END_IF;
             END_IF;
-            IF TIMING[1] THEN
-                CG_T[1] := TRUE;
-                ANY_T := TRUE;
+            IF PN_TIMING[1] THEN
+                PN_CG_T[1] := TRUE;
+                PN_ANY_T := TRUE;
             END_IF;
         END_IF;
     END_IF;
 END_IF;
 (* 4. controllable phase: one pass in priority order; a firing pulses its request *)
-IF ANY_C THEN
-    ANY_C := FALSE;
-    IF CG_C[1] THEN
-        CG_C[1] := FALSE;
+IF PN_ANY_C THEN
+    PN_ANY_C := FALSE;
+    IF PN_CG_C[1] THEN
+        PN_CG_C[1] := FALSE;
         (* t5 deliver [controllable, priority -1]: pre done*1; post stock*3, mon_power*1 *)
-        IF CAND[5] THEN
-            CAND[5] := FALSE;
+        IF PN_CAND[5] THEN
+            PN_CAND[5] := FALSE;
             deliver := FALSE;
             IF (M[3] &gt;= 1) THEN
                 IF (M[4] &gt; 2147483644) OR (M[6] &gt; 2147483646) THEN
@@ -419,19 +419,19 @@ IF ANY_C THEN
                     M[4] := M[4] + 3;
                     M[6] := M[6] + 1;
                     deliver := TRUE;
-                    CAND[5] := TRUE;
-                    CAND[4] := TRUE;
-                    CAND[1] := TRUE;
-                    CG_C[1] := TRUE;
-                    CG_U[1] := TRUE;
-                    ANY_C := TRUE;
-                    ANY_U := TRUE;
+                    PN_CAND[5] := TRUE;
+                    PN_CAND[4] := TRUE;
+                    PN_CAND[1] := TRUE;
+                    PN_CG_C[1] := TRUE;
+                    PN_CG_U[1] := TRUE;
+                    PN_ANY_C := TRUE;
+                    PN_ANY_U := TRUE;
                 END_IF;
             END_IF;
         END_IF;
         (* t1 start [controllable, priority 0, guard GO]: pre idle*1, mon_cap*1, mon_power*1; post busy*1 *)
-        IF CAND[1] THEN
-            CAND[1] := FALSE;
+        IF PN_CAND[1] THEN
+            PN_CAND[1] := FALSE;
             start := FALSE;
             IF GO AND (M[1] &gt;= 1) AND (M[5] &gt;= 1) AND ((M[6] &gt;= 1) OR NOT POWER) THEN
                 IF (M[2] &gt; 2147483646) OR (M[6] &lt; -2147483646) THEN
@@ -443,9 +443,9 @@ IF ANY_C THEN
                     M[5] := M[5] - 1;
                     M[6] := M[6] - 1;
                     start := TRUE;
-                    CAND[1] := TRUE;
-                    CG_C[1] := TRUE;
-                    ANY_C := TRUE;
+                    PN_CAND[1] := TRUE;
+                    PN_CG_C[1] := TRUE;
+                    PN_ANY_C := TRUE;
                 END_IF;
             END_IF;
         END_IF;

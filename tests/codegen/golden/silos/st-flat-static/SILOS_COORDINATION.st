@@ -40,344 +40,344 @@ VAR
     REQ_POUR_S2_S3 : BOOL; (* request of REQ_POUR_S2_S3 *)
     REQ_MIX3 : BOOL; (* request of REQ_MIX3 *)
     REQ_EMP3 : BOOL; (* request of REQ_EMP3 *)
-    CAND : ARRAY[1..22] OF BOOL := [10(TRUE), 12(FALSE)]; (* candidate flags: evaluate this transition in this scan *)
-    ANY_U : BOOL := TRUE;
-    CG_U : ARRAY[1..1] OF BOOL := [TRUE];
-    ANY_C : BOOL := TRUE;
-    CG_C : ARRAY[1..1] OF BOOL := [TRUE];
-    MEM : ARRAY[1..13] OF BOOL; (* value of each watched input in the previous scan *)
-    FAULT_PENDING : BOOL;
-    K : DINT;
+    PN_CAND : ARRAY[1..22] OF BOOL := [10(TRUE), 12(FALSE)]; (* candidate flags: evaluate this transition in this scan *)
+    PN_ANY_U : BOOL := TRUE;
+    PN_CG_U : ARRAY[1..1] OF BOOL := [TRUE];
+    PN_ANY_C : BOOL := TRUE;
+    PN_CG_C : ARRAY[1..1] OF BOOL := [TRUE];
+    PN_MEM : ARRAY[1..13] OF BOOL; (* value of each watched input in the previous scan *)
+    PN_FAULT_PENDING : BOOL;
+    PN_K : DINT;
 END_VAR
 (* 0. FAULT flags are TRUE for one scan only *)
-IF FAULT_PENDING THEN
-    FAULT_PENDING := FALSE;
-    FOR K := 1 TO 12 DO
-        FAULT[K] := FALSE;
+IF PN_FAULT_PENDING THEN
+    PN_FAULT_PENDING := FALSE;
+    FOR PN_K := 1 TO 12 DO
+        FAULT[PN_K] := FALSE;
     END_FOR;
 END_IF;
 (* 1. events: a changed signal, guard or switch marks the transitions it may fire *)
-IF (FIL1.FILLOK <> MEM[1]) OR (EMP1.EMPTYOK <> MEM[2]) OR (FIL4.FILLOK <> MEM[3]) OR (HEA4.HEATOK <> MEM[4]) OR (MIX4.MIXOK <> MEM[5]) OR (EMP4.EMPTYOK <> MEM[6]) OR (FIL2.FILLOK <> MEM[7]) OR (HEA2.HEATOK <> MEM[8]) OR (EMP2.EMPTYOK <> MEM[9]) OR (FIL3.FILLOK <> MEM[10]) OR (MIX3.MIXOK <> MEM[11]) OR (EMP3.EMPTYOK <> MEM[12]) OR (POWER <> MEM[13]) THEN
-    IF FIL1.FILLOK <> MEM[1] THEN
-        MEM[1] := FIL1.FILLOK;
+IF (FIL1.FILLOK <> PN_MEM[1]) OR (EMP1.EMPTYOK <> PN_MEM[2]) OR (FIL4.FILLOK <> PN_MEM[3]) OR (HEA4.HEATOK <> PN_MEM[4]) OR (MIX4.MIXOK <> PN_MEM[5]) OR (EMP4.EMPTYOK <> PN_MEM[6]) OR (FIL2.FILLOK <> PN_MEM[7]) OR (HEA2.HEATOK <> PN_MEM[8]) OR (EMP2.EMPTYOK <> PN_MEM[9]) OR (FIL3.FILLOK <> PN_MEM[10]) OR (MIX3.MIXOK <> PN_MEM[11]) OR (EMP3.EMPTYOK <> PN_MEM[12]) OR (POWER <> PN_MEM[13]) THEN
+    IF FIL1.FILLOK <> PN_MEM[1] THEN
+        PN_MEM[1] := FIL1.FILLOK;
         IF FIL1.FILLOK THEN
-            CAND[11] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[11] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF EMP1.EMPTYOK <> MEM[2] THEN
-        MEM[2] := EMP1.EMPTYOK;
+    IF EMP1.EMPTYOK <> PN_MEM[2] THEN
+        PN_MEM[2] := EMP1.EMPTYOK;
         IF EMP1.EMPTYOK THEN
-            CAND[12] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[12] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF FIL4.FILLOK <> MEM[3] THEN
-        MEM[3] := FIL4.FILLOK;
+    IF FIL4.FILLOK <> PN_MEM[3] THEN
+        PN_MEM[3] := FIL4.FILLOK;
         IF FIL4.FILLOK THEN
-            CAND[13] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[13] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF HEA4.HEATOK <> MEM[4] THEN
-        MEM[4] := HEA4.HEATOK;
+    IF HEA4.HEATOK <> PN_MEM[4] THEN
+        PN_MEM[4] := HEA4.HEATOK;
         IF HEA4.HEATOK THEN
-            CAND[14] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[14] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF MIX4.MIXOK <> MEM[5] THEN
-        MEM[5] := MIX4.MIXOK;
+    IF MIX4.MIXOK <> PN_MEM[5] THEN
+        PN_MEM[5] := MIX4.MIXOK;
         IF MIX4.MIXOK THEN
-            CAND[15] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[15] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF EMP4.EMPTYOK <> MEM[6] THEN
-        MEM[6] := EMP4.EMPTYOK;
+    IF EMP4.EMPTYOK <> PN_MEM[6] THEN
+        PN_MEM[6] := EMP4.EMPTYOK;
         IF EMP4.EMPTYOK THEN
-            CAND[16] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[16] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF FIL2.FILLOK <> MEM[7] THEN
-        MEM[7] := FIL2.FILLOK;
+    IF FIL2.FILLOK <> PN_MEM[7] THEN
+        PN_MEM[7] := FIL2.FILLOK;
         IF FIL2.FILLOK THEN
-            CAND[17] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[17] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF HEA2.HEATOK <> MEM[8] THEN
-        MEM[8] := HEA2.HEATOK;
+    IF HEA2.HEATOK <> PN_MEM[8] THEN
+        PN_MEM[8] := HEA2.HEATOK;
         IF HEA2.HEATOK THEN
-            CAND[18] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[18] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF EMP2.EMPTYOK <> MEM[9] THEN
-        MEM[9] := EMP2.EMPTYOK;
+    IF EMP2.EMPTYOK <> PN_MEM[9] THEN
+        PN_MEM[9] := EMP2.EMPTYOK;
         IF EMP2.EMPTYOK THEN
-            CAND[19] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[19] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF FIL3.FILLOK <> MEM[10] THEN
-        MEM[10] := FIL3.FILLOK;
+    IF FIL3.FILLOK <> PN_MEM[10] THEN
+        PN_MEM[10] := FIL3.FILLOK;
         IF FIL3.FILLOK THEN
-            CAND[20] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[20] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF MIX3.MIXOK <> MEM[11] THEN
-        MEM[11] := MIX3.MIXOK;
+    IF MIX3.MIXOK <> PN_MEM[11] THEN
+        PN_MEM[11] := MIX3.MIXOK;
         IF MIX3.MIXOK THEN
-            CAND[21] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[21] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF EMP3.EMPTYOK <> MEM[12] THEN
-        MEM[12] := EMP3.EMPTYOK;
+    IF EMP3.EMPTYOK <> PN_MEM[12] THEN
+        PN_MEM[12] := EMP3.EMPTYOK;
         IF EMP3.EMPTYOK THEN
-            CAND[22] := TRUE;
-            CG_U[1] := TRUE;
-            ANY_U := TRUE;
+            PN_CAND[22] := TRUE;
+            PN_CG_U[1] := TRUE;
+            PN_ANY_U := TRUE;
         END_IF;
     END_IF;
-    IF POWER <> MEM[13] THEN
-        MEM[13] := POWER;
+    IF POWER <> PN_MEM[13] THEN
+        PN_MEM[13] := POWER;
         IF NOT POWER THEN
-            CAND[4] := TRUE;
-            CAND[9] := TRUE;
-            CG_C[1] := TRUE;
-            ANY_C := TRUE;
+            PN_CAND[4] := TRUE;
+            PN_CAND[9] := TRUE;
+            PN_CG_C[1] := TRUE;
+            PN_ANY_C := TRUE;
         END_IF;
     END_IF;
 END_IF;
 (* 2. uncontrollable phase: triggered and enabled fires; a rising edge that finds the transition disabled is a FAULT *)
-IF ANY_U THEN
-    ANY_U := FALSE;
-    IF CG_U[1] THEN
-        CG_U[1] := FALSE;
+IF PN_ANY_U THEN
+    PN_ANY_U := FALSE;
+    IF PN_CG_U[1] THEN
+        PN_CG_U[1] := FALSE;
         (* t11 END_FIL1 [uncontrollable, priority 10, rising FIL1.FILLOK]: pre S1_filling*1; post S1_full*1 *)
-        IF CAND[11] THEN
-            CAND[11] := FALSE;
+        IF PN_CAND[11] THEN
+            PN_CAND[11] := FALSE;
             IF (M[2] >= 1) THEN
                 M[2] := M[2] - 1;
                 M[3] := M[3] + 1;
-                CAND[2] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[2] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[1] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t12 END_EMP1 [uncontrollable, priority 11, rising EMP1.EMPTYOK]: pre S1_emptying*1; post S1_emptied*1 *)
-        IF CAND[12] THEN
-            CAND[12] := FALSE;
+        IF PN_CAND[12] THEN
+            PN_CAND[12] := FALSE;
             IF (M[5] >= 1) THEN
                 M[5] := M[5] - 1;
                 M[7] := M[7] + 1;
-                CAND[3] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[3] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[2] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t13 END_FIL4 [uncontrollable, priority 12, rising FIL4.FILLOK]: pre S4_filling*1; post S4_filled*1 *)
-        IF CAND[13] THEN
-            CAND[13] := FALSE;
+        IF PN_CAND[13] THEN
+            PN_CAND[13] := FALSE;
             IF (M[4] >= 1) THEN
                 M[4] := M[4] - 1;
                 M[6] := M[6] + 1;
-                CAND[3] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[3] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[3] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t14 END_HEA4 [uncontrollable, priority 13, rising HEA4.HEATOK]: pre S4_heating*1; post S4_hot*1 *)
-        IF CAND[14] THEN
-            CAND[14] := FALSE;
+        IF PN_CAND[14] THEN
+            PN_CAND[14] := FALSE;
             IF (M[8] >= 1) THEN
                 M[8] := M[8] - 1;
                 M[9] := M[9] + 1;
-                CAND[4] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[4] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[4] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t15 END_MIX4 [uncontrollable, priority 14, rising MIX4.MIXOK]: pre S4_mixing*1; post S4_mixed*1, mon_power*1 *)
-        IF CAND[15] THEN
-            CAND[15] := FALSE;
+        IF PN_CAND[15] THEN
+            PN_CAND[15] := FALSE;
             IF (M[10] >= 1) THEN
                 M[10] := M[10] - 1;
                 M[11] := M[11] + 1;
                 M[26] := M[26] + 1;
-                CAND[5] := TRUE;
-                CAND[4] := TRUE;
-                CAND[9] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[5] := TRUE;
+                PN_CAND[4] := TRUE;
+                PN_CAND[9] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[5] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t16 END_EMP4 [uncontrollable, priority 15, rising EMP4.EMPTYOK]: pre S4_emptying*1; post S1_ready*1 *)
-        IF CAND[16] THEN
-            CAND[16] := FALSE;
+        IF PN_CAND[16] THEN
+            PN_CAND[16] := FALSE;
             IF (M[12] >= 1) THEN
                 M[1] := M[1] + 1;
                 M[12] := M[12] - 1;
-                CAND[1] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[1] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[6] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t17 END_FIL2 [uncontrollable, priority 16, rising FIL2.FILLOK]: pre S2_filling*1; post S2_full*1 *)
-        IF CAND[17] THEN
-            CAND[17] := FALSE;
+        IF PN_CAND[17] THEN
+            PN_CAND[17] := FALSE;
             IF (M[14] >= 1) THEN
                 M[14] := M[14] - 1;
                 M[15] := M[15] + 1;
-                CAND[7] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[7] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[7] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t18 END_HEA2 [uncontrollable, priority 17, rising HEA2.HEATOK]: pre S2_heating*1; post S2_hot*1 *)
-        IF CAND[18] THEN
-            CAND[18] := FALSE;
+        IF PN_CAND[18] THEN
+            PN_CAND[18] := FALSE;
             IF (M[16] >= 1) THEN
                 M[16] := M[16] - 1;
                 M[17] := M[17] + 1;
-                CAND[8] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[8] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[8] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t19 END_EMP2 [uncontrollable, priority 18, rising EMP2.EMPTYOK]: pre S2_emptying*1; post S2_emptied*1 *)
-        IF CAND[19] THEN
-            CAND[19] := FALSE;
+        IF PN_CAND[19] THEN
+            PN_CAND[19] := FALSE;
             IF (M[19] >= 1) THEN
                 M[19] := M[19] - 1;
                 M[21] := M[21] + 1;
-                CAND[9] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[9] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[9] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t20 END_FIL3 [uncontrollable, priority 19, rising FIL3.FILLOK]: pre S3_filling*1; post S3_filled*1 *)
-        IF CAND[20] THEN
-            CAND[20] := FALSE;
+        IF PN_CAND[20] THEN
+            PN_CAND[20] := FALSE;
             IF (M[18] >= 1) THEN
                 M[18] := M[18] - 1;
                 M[20] := M[20] + 1;
-                CAND[9] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[9] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[10] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t21 END_MIX3 [uncontrollable, priority 20, rising MIX3.MIXOK]: pre S3_mixing*1; post S3_mixed*1, mon_power*1 *)
-        IF CAND[21] THEN
-            CAND[21] := FALSE;
+        IF PN_CAND[21] THEN
+            PN_CAND[21] := FALSE;
             IF (M[22] >= 1) THEN
                 M[22] := M[22] - 1;
                 M[23] := M[23] + 1;
                 M[26] := M[26] + 1;
-                CAND[10] := TRUE;
-                CAND[4] := TRUE;
-                CAND[9] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[10] := TRUE;
+                PN_CAND[4] := TRUE;
+                PN_CAND[9] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[11] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t22 END_EMP3 [uncontrollable, priority 21, rising EMP3.EMPTYOK]: pre S3_emptying*1; post S2_ready*1 *)
-        IF CAND[22] THEN
-            CAND[22] := FALSE;
+        IF PN_CAND[22] THEN
+            PN_CAND[22] := FALSE;
             IF (M[24] >= 1) THEN
                 M[13] := M[13] + 1;
                 M[24] := M[24] - 1;
-                CAND[6] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[6] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             ELSE
                 FAULT[12] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
     END_IF;
 END_IF;
 (* 4. controllable phase: one pass in priority order; a firing pulses its request *)
-IF ANY_C THEN
-    ANY_C := FALSE;
-    IF CG_C[1] THEN
-        CG_C[1] := FALSE;
+IF PN_ANY_C THEN
+    PN_ANY_C := FALSE;
+    IF PN_CG_C[1] THEN
+        PN_CG_C[1] := FALSE;
         (* t1 REQ_FIL1 [controllable, priority 0]: pre S1_ready*1; post S1_filling*1 *)
-        IF CAND[1] THEN
-            CAND[1] := FALSE;
+        IF PN_CAND[1] THEN
+            PN_CAND[1] := FALSE;
             REQ_FIL1 := FALSE;
             IF (M[1] >= 1) THEN
                 M[1] := M[1] - 1;
                 M[2] := M[2] + 1;
                 REQ_FIL1 := TRUE;
-                CAND[1] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[1] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t2 REQ_POUR_S1_S4 [controllable, priority 1]: pre S1_full*1, mon_pipe*1; post S4_filling*1, S1_emptying*1 *)
-        IF CAND[2] THEN
-            CAND[2] := FALSE;
+        IF PN_CAND[2] THEN
+            PN_CAND[2] := FALSE;
             REQ_POUR_S1_S4 := FALSE;
             IF (M[3] >= 1) AND (M[25] >= 1) THEN
                 M[3] := M[3] - 1;
@@ -385,14 +385,14 @@ IF ANY_C THEN
                 M[5] := M[5] + 1;
                 M[25] := M[25] - 1;
                 REQ_POUR_S1_S4 := TRUE;
-                CAND[2] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[2] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t3 REQ_HEA4 [controllable, priority 2]: pre S4_filled*1, S1_emptied*1; post S4_heating*1, mon_pipe*1 *)
-        IF CAND[3] THEN
-            CAND[3] := FALSE;
+        IF PN_CAND[3] THEN
+            PN_CAND[3] := FALSE;
             REQ_HEA4 := FALSE;
             IF (M[6] >= 1) AND (M[7] >= 1) THEN
                 M[6] := M[6] - 1;
@@ -400,69 +400,69 @@ IF ANY_C THEN
                 M[8] := M[8] + 1;
                 M[25] := M[25] + 1;
                 REQ_HEA4 := TRUE;
-                CAND[3] := TRUE;
-                CAND[2] := TRUE;
-                CAND[8] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[3] := TRUE;
+                PN_CAND[2] := TRUE;
+                PN_CAND[8] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t4 REQ_MIX4 [controllable, priority 3]: pre S4_hot*1, mon_power*1; post S4_mixing*1 *)
-        IF CAND[4] THEN
-            CAND[4] := FALSE;
+        IF PN_CAND[4] THEN
+            PN_CAND[4] := FALSE;
             REQ_MIX4 := FALSE;
             IF (M[9] >= 1) AND ((M[26] >= 1) OR NOT POWER) THEN
                 M[9] := M[9] - 1;
                 M[10] := M[10] + 1;
                 M[26] := M[26] - 1;
                 REQ_MIX4 := TRUE;
-                CAND[4] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[4] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t5 REQ_EMP4 [controllable, priority 4]: pre S4_mixed*1; post S4_emptying*1 *)
-        IF CAND[5] THEN
-            CAND[5] := FALSE;
+        IF PN_CAND[5] THEN
+            PN_CAND[5] := FALSE;
             REQ_EMP4 := FALSE;
             IF (M[11] >= 1) THEN
                 M[11] := M[11] - 1;
                 M[12] := M[12] + 1;
                 REQ_EMP4 := TRUE;
-                CAND[5] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[5] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t6 REQ_FIL2 [controllable, priority 5]: pre S2_ready*1; post S2_filling*1 *)
-        IF CAND[6] THEN
-            CAND[6] := FALSE;
+        IF PN_CAND[6] THEN
+            PN_CAND[6] := FALSE;
             REQ_FIL2 := FALSE;
             IF (M[13] >= 1) THEN
                 M[13] := M[13] - 1;
                 M[14] := M[14] + 1;
                 REQ_FIL2 := TRUE;
-                CAND[6] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[6] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t7 REQ_HEA2 [controllable, priority 6]: pre S2_full*1; post S2_heating*1 *)
-        IF CAND[7] THEN
-            CAND[7] := FALSE;
+        IF PN_CAND[7] THEN
+            PN_CAND[7] := FALSE;
             REQ_HEA2 := FALSE;
             IF (M[15] >= 1) THEN
                 M[15] := M[15] - 1;
                 M[16] := M[16] + 1;
                 REQ_HEA2 := TRUE;
-                CAND[7] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[7] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t8 REQ_POUR_S2_S3 [controllable, priority 7]: pre S2_hot*1, mon_pipe*1; post S3_filling*1, S2_emptying*1 *)
-        IF CAND[8] THEN
-            CAND[8] := FALSE;
+        IF PN_CAND[8] THEN
+            PN_CAND[8] := FALSE;
             REQ_POUR_S2_S3 := FALSE;
             IF (M[17] >= 1) AND (M[25] >= 1) THEN
                 M[17] := M[17] - 1;
@@ -470,14 +470,14 @@ IF ANY_C THEN
                 M[19] := M[19] + 1;
                 M[25] := M[25] - 1;
                 REQ_POUR_S2_S3 := TRUE;
-                CAND[8] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[8] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t9 REQ_MIX3 [controllable, priority 8]: pre S3_filled*1, S2_emptied*1, mon_power*1; post S3_mixing*1, mon_pipe*1 *)
-        IF CAND[9] THEN
-            CAND[9] := FALSE;
+        IF PN_CAND[9] THEN
+            PN_CAND[9] := FALSE;
             REQ_MIX3 := FALSE;
             IF (M[20] >= 1) AND (M[21] >= 1) AND ((M[26] >= 1) OR NOT POWER) THEN
                 M[20] := M[20] - 1;
@@ -486,24 +486,24 @@ IF ANY_C THEN
                 M[25] := M[25] + 1;
                 M[26] := M[26] - 1;
                 REQ_MIX3 := TRUE;
-                CAND[9] := TRUE;
-                CAND[2] := TRUE;
-                CAND[8] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[9] := TRUE;
+                PN_CAND[2] := TRUE;
+                PN_CAND[8] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t10 REQ_EMP3 [controllable, priority 9]: pre S3_mixed*1; post S3_emptying*1 *)
-        IF CAND[10] THEN
-            CAND[10] := FALSE;
+        IF PN_CAND[10] THEN
+            PN_CAND[10] := FALSE;
             REQ_EMP3 := FALSE;
             IF (M[23] >= 1) THEN
                 M[23] := M[23] - 1;
                 M[24] := M[24] + 1;
                 REQ_EMP3 := TRUE;
-                CAND[10] := TRUE;
-                CG_C[1] := TRUE;
-                ANY_C := TRUE;
+                PN_CAND[10] := TRUE;
+                PN_CG_C[1] := TRUE;
+                PN_ANY_C := TRUE;
             END_IF;
         END_IF;
     END_IF;

@@ -40,181 +40,181 @@ VAR
     REQ_POUR_S2_S3 : BOOL; (* request of REQ_POUR_S2_S3 *)
     REQ_MIX3 : BOOL; (* request of REQ_MIX3 *)
     REQ_EMP3 : BOOL; (* request of REQ_EMP3 *)
-    transitions : ARRAY[1..22] OF PN_TRANSITION;
-    ANY_U : BOOL := TRUE;
-    CG_U : ARRAY[1..1] OF BOOL := [TRUE];
-    ANY_C : BOOL := TRUE;
-    CG_C : ARRAY[1..1] OF BOOL := [TRUE];
-    READY : BOOL; (* the arc lists are built *)
-    PA : POINTER TO PN_ARC;
-    PL : POINTER TO PN_LINK;
-    ALLOC_FAULT : BOOL; (* __NEW returned 0: the net is not built *)
-    MEM : ARRAY[1..13] OF BOOL; (* value of each watched input in the previous scan *)
-    FAULT_PENDING : BOOL;
-    K : DINT;
+    PN_TRANSITIONS : ARRAY[1..22] OF PN_TRANSITION;
+    PN_ANY_U : BOOL := TRUE;
+    PN_CG_U : ARRAY[1..1] OF BOOL := [TRUE];
+    PN_ANY_C : BOOL := TRUE;
+    PN_CG_C : ARRAY[1..1] OF BOOL := [TRUE];
+    PN_READY : BOOL; (* the arc lists are built *)
+    PN_PA : POINTER TO PN_ARC;
+    PN_PL : POINTER TO PN_LINK;
+    PN_ALLOC_FAULT : BOOL; (* __NEW returned 0: the net is not built *)
+    PN_MEM : ARRAY[1..13] OF BOOL; (* value of each watched input in the previous scan *)
+    PN_FAULT_PENDING : BOOL;
+    PN_K : DINT;
 END_VAR
 VAR CONSTANT
-    M_INIT : ARRAY[1..26] OF INT := [1, 11(0), 1, 11(0), 2(1)]; (* initial marking *)
-    T_PHASE : ARRAY[1..22] OF SINT := [10(3), 12(1)]; (* 1 uncontrollable, 2 timed, 3 controllable *)
-    T_GROUP : ARRAY[1..22] OF DINT := [22(1)];
-    T_ARMED : ARRAY[1..22] OF BOOL := [10(TRUE), 12(FALSE)];
-    ARC_T : ARRAY[1..82] OF DINT := [3(1), 6(2), 6(3), 4(4), 3(5), 3(6), 3(7), 6(8), 7(9), 3(10), 3(11), 3(12), 3(13), 3(14), 4(15), 3(16), 3(17), 3(18), 3(19), 3(20), 4(21), 3(22)];
-    ARC_P : ARRAY[1..82] OF DINT := [2(1), 2, 3, 25, 3, 4, 5, 25, 6, 7, 6, 7, 8, 25, 2(9), 10, 26, 2(11), 12, 2(13), 14, 2(15), 16, 17, 25, 17, 18, 19, 25, 20, 21, 20, 21, 22, 25, 26, 2(23), 24, 2(2), 3, 2(5), 7, 2(4), 6, 2(8), 9, 2(10), 11, 26, 12, 1, 12, 2(14), 15, 2(16), 17, 2(19), 21, 2(18), 20, 2(22), 23, 26, 24, 13, 24];
-    ARC_W : ARRAY[1..82] OF INT := [1, -1, 3(1), -1, 2(1), -1, 2(1), 2(-1), 3(1), -1, 1, -1, 1, -1, 2(1), -1, 2(1), -1, 3(1), -1, 2(1), -1, 2(1), 2(-1), 2(1), -1, 1, -1, 2(1), -1, 2(1), -1, 2(1), -1, 2(1), -1, 2(1), -1, 4(1), -1, 1, -1, 2(1), -1, 2(1), -1, 2(1), -1, 2(1), -1, 4(1), -1]; (* enabling: Pre weight; firing: Post - Pre *)
-    ARC_KIND : ARRAY[1..82] OF SINT := [1, 2(2), 2(1), 4(2), 2(1), 4(2), 1, 3(2), 1, 2(2), 1, 2(2), 1, 2(2), 2(1), 4(2), 2(1), 5(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 3(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 3(2), 1, 2(2)]; (* 1 enabling, 2 firing *)
-    LINK_P : ARRAY[1..16] OF DINT := [1, 3, 6, 7, 9, 11, 13, 15, 17, 20, 21, 23, 2(25), 2(26)];
-    LINK_T : ARRAY[1..16] OF DINT := [1, 2, 2(3), 4, 5, 6, 7, 8, 2(9), 10, 2, 8, 4, 9];
+    PN_M_INIT : ARRAY[1..26] OF INT := [1, 11(0), 1, 11(0), 2(1)]; (* initial marking *)
+    PN_T_PHASE : ARRAY[1..22] OF SINT := [10(3), 12(1)]; (* 1 uncontrollable, 2 timed, 3 controllable *)
+    PN_T_GROUP : ARRAY[1..22] OF DINT := [22(1)];
+    PN_T_ARMED : ARRAY[1..22] OF BOOL := [10(TRUE), 12(FALSE)];
+    PN_ARC_T : ARRAY[1..82] OF DINT := [3(1), 6(2), 6(3), 4(4), 3(5), 3(6), 3(7), 6(8), 7(9), 3(10), 3(11), 3(12), 3(13), 3(14), 4(15), 3(16), 3(17), 3(18), 3(19), 3(20), 4(21), 3(22)];
+    PN_ARC_P : ARRAY[1..82] OF DINT := [2(1), 2, 3, 25, 3, 4, 5, 25, 6, 7, 6, 7, 8, 25, 2(9), 10, 26, 2(11), 12, 2(13), 14, 2(15), 16, 17, 25, 17, 18, 19, 25, 20, 21, 20, 21, 22, 25, 26, 2(23), 24, 2(2), 3, 2(5), 7, 2(4), 6, 2(8), 9, 2(10), 11, 26, 12, 1, 12, 2(14), 15, 2(16), 17, 2(19), 21, 2(18), 20, 2(22), 23, 26, 24, 13, 24];
+    PN_ARC_W : ARRAY[1..82] OF INT := [1, -1, 3(1), -1, 2(1), -1, 2(1), 2(-1), 3(1), -1, 1, -1, 1, -1, 2(1), -1, 2(1), -1, 3(1), -1, 2(1), -1, 2(1), 2(-1), 2(1), -1, 1, -1, 2(1), -1, 2(1), -1, 2(1), -1, 2(1), -1, 2(1), -1, 4(1), -1, 1, -1, 2(1), -1, 2(1), -1, 2(1), -1, 2(1), -1, 4(1), -1]; (* enabling: Pre weight; firing: Post - Pre *)
+    PN_ARC_KIND : ARRAY[1..82] OF SINT := [1, 2(2), 2(1), 4(2), 2(1), 4(2), 1, 3(2), 1, 2(2), 1, 2(2), 1, 2(2), 2(1), 4(2), 2(1), 5(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 3(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 2(2), 1, 3(2), 1, 2(2)]; (* 1 enabling, 2 firing *)
+    PN_LINK_P : ARRAY[1..16] OF DINT := [1, 3, 6, 7, 9, 11, 13, 15, 17, 20, 21, 23, 2(25), 2(26)];
+    PN_LINK_T : ARRAY[1..16] OF DINT := [1, 2, 2(3), 4, 5, 6, 7, 8, 2(9), 10, 2, 8, 4, 9];
 END_VAR
 (* first scan: link places and transitions (arc lists from the constant tables) *)
 (* alloc dynamic: needs 'Use dynamic memory allocation' (heap size) in the application properties; __NEW is a CODESYS extension *)
-IF NOT READY THEN
-    READY := TRUE;
-    FOR K := 1 TO 26 DO
-        places[K].setInitialMarking(M0 := M_INIT[K], MAX_MARKING := 32767);
+IF NOT PN_READY THEN
+    PN_READY := TRUE;
+    FOR PN_K := 1 TO 26 DO
+        places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 32767);
     END_FOR;
-    FOR K := 1 TO 22 DO
-        CASE T_PHASE[K] OF
-        1: transitions[K].setArcs(GROUP_FLAG := ADR(CG_U[T_GROUP[K]]), PHASE_FLAG := ADR(ANY_U), ARMED := T_ARMED[K]);
-        3: transitions[K].setArcs(GROUP_FLAG := ADR(CG_C[T_GROUP[K]]), PHASE_FLAG := ADR(ANY_C), ARMED := T_ARMED[K]);
+    FOR PN_K := 1 TO 22 DO
+        CASE PN_T_PHASE[PN_K] OF
+        1: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_U[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_U), ARMED := PN_T_ARMED[PN_K]);
+        3: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_C[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_C), ARMED := PN_T_ARMED[PN_K]);
         END_CASE;
     END_FOR;
-    FOR K := 1 TO 82 DO
-        PA := __NEW(PN_ARC);
-        IF PA = 0 THEN
-            ALLOC_FAULT := TRUE;
+    FOR PN_K := 1 TO 82 DO
+        PN_PA := __NEW(PN_ARC);
+        IF PN_PA = 0 THEN
+            PN_ALLOC_FAULT := TRUE;
             RETURN;
         END_IF;
-        IF ARC_KIND[K] = 1 THEN
-            transitions[ARC_T[K]].update(PARC := PA, PPLACE := ADR(places[ARC_P[K]]), WEIGHT := ARC_W[K], PGATE := 0);
+        IF PN_ARC_KIND[PN_K] = 1 THEN
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := PN_PA, PPLACE := ADR(places[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
         ELSE
-            transitions[ARC_T[K]].addChange(PARC := PA, PPLACE := ADR(places[ARC_P[K]]), DELTA := ARC_W[K]);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := PN_PA, PPLACE := ADR(places[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
         END_IF;
     END_FOR;
     (* REQ_MIX4: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
-    PA := __NEW(PN_ARC);
-    IF PA = 0 THEN
-        ALLOC_FAULT := TRUE;
+    PN_PA := __NEW(PN_ARC);
+    IF PN_PA = 0 THEN
+        PN_ALLOC_FAULT := TRUE;
         RETURN;
     END_IF;
-    transitions[4].update(PARC := PA, PPLACE := ADR(places[26]), WEIGHT := 1, PGATE := ADR(POWER));
+    PN_TRANSITIONS[4].update(PARC := PN_PA, PPLACE := ADR(places[26]), WEIGHT := 1, PGATE := ADR(POWER));
     (* REQ_MIX3: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
-    PA := __NEW(PN_ARC);
-    IF PA = 0 THEN
-        ALLOC_FAULT := TRUE;
+    PN_PA := __NEW(PN_ARC);
+    IF PN_PA = 0 THEN
+        PN_ALLOC_FAULT := TRUE;
         RETURN;
     END_IF;
-    transitions[9].update(PARC := PA, PPLACE := ADR(places[26]), WEIGHT := 1, PGATE := ADR(POWER));
-    FOR K := 1 TO 16 DO
-        PL := __NEW(PN_LINK);
-        IF PL = 0 THEN
-            ALLOC_FAULT := TRUE;
+    PN_TRANSITIONS[9].update(PARC := PN_PA, PPLACE := ADR(places[26]), WEIGHT := 1, PGATE := ADR(POWER));
+    FOR PN_K := 1 TO 16 DO
+        PN_PL := __NEW(PN_LINK);
+        IF PN_PL = 0 THEN
+            PN_ALLOC_FAULT := TRUE;
             RETURN;
         END_IF;
-        places[LINK_P[K]].setArcs(PLINK := PL, PTRANS := ADR(transitions[LINK_T[K]]));
+        places[PN_LINK_P[PN_K]].setArcs(PLINK := PN_PL, PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
     END_FOR;
 END_IF;
-IF ALLOC_FAULT THEN
+IF PN_ALLOC_FAULT THEN
     RETURN;  (* the net could not be built: no scan runs *)
 END_IF;
 (* 0. FAULT flags are TRUE for one scan only *)
-IF FAULT_PENDING THEN
-    FAULT_PENDING := FALSE;
-    FOR K := 1 TO 12 DO
-        FAULT[K] := FALSE;
+IF PN_FAULT_PENDING THEN
+    PN_FAULT_PENDING := FALSE;
+    FOR PN_K := 1 TO 12 DO
+        FAULT[PN_K] := FALSE;
     END_FOR;
 END_IF;
 (* 1. events: a changed signal, guard or switch marks the transitions it may fire *)
-IF (FIL1.FILLOK <> MEM[1]) OR (EMP1.EMPTYOK <> MEM[2]) OR (FIL4.FILLOK <> MEM[3]) OR (HEA4.HEATOK <> MEM[4]) OR (MIX4.MIXOK <> MEM[5]) OR (EMP4.EMPTYOK <> MEM[6]) OR (FIL2.FILLOK <> MEM[7]) OR (HEA2.HEATOK <> MEM[8]) OR (EMP2.EMPTYOK <> MEM[9]) OR (FIL3.FILLOK <> MEM[10]) OR (MIX3.MIXOK <> MEM[11]) OR (EMP3.EMPTYOK <> MEM[12]) OR (POWER <> MEM[13]) THEN
-    IF FIL1.FILLOK <> MEM[1] THEN
-        MEM[1] := FIL1.FILLOK;
+IF (FIL1.FILLOK <> PN_MEM[1]) OR (EMP1.EMPTYOK <> PN_MEM[2]) OR (FIL4.FILLOK <> PN_MEM[3]) OR (HEA4.HEATOK <> PN_MEM[4]) OR (MIX4.MIXOK <> PN_MEM[5]) OR (EMP4.EMPTYOK <> PN_MEM[6]) OR (FIL2.FILLOK <> PN_MEM[7]) OR (HEA2.HEATOK <> PN_MEM[8]) OR (EMP2.EMPTYOK <> PN_MEM[9]) OR (FIL3.FILLOK <> PN_MEM[10]) OR (MIX3.MIXOK <> PN_MEM[11]) OR (EMP3.EMPTYOK <> PN_MEM[12]) OR (POWER <> PN_MEM[13]) THEN
+    IF FIL1.FILLOK <> PN_MEM[1] THEN
+        PN_MEM[1] := FIL1.FILLOK;
         IF FIL1.FILLOK THEN
-            transitions[11].markCandidate();
+            PN_TRANSITIONS[11].markCandidate();
         END_IF;
     END_IF;
-    IF EMP1.EMPTYOK <> MEM[2] THEN
-        MEM[2] := EMP1.EMPTYOK;
+    IF EMP1.EMPTYOK <> PN_MEM[2] THEN
+        PN_MEM[2] := EMP1.EMPTYOK;
         IF EMP1.EMPTYOK THEN
-            transitions[12].markCandidate();
+            PN_TRANSITIONS[12].markCandidate();
         END_IF;
     END_IF;
-    IF FIL4.FILLOK <> MEM[3] THEN
-        MEM[3] := FIL4.FILLOK;
+    IF FIL4.FILLOK <> PN_MEM[3] THEN
+        PN_MEM[3] := FIL4.FILLOK;
         IF FIL4.FILLOK THEN
-            transitions[13].markCandidate();
+            PN_TRANSITIONS[13].markCandidate();
         END_IF;
     END_IF;
-    IF HEA4.HEATOK <> MEM[4] THEN
-        MEM[4] := HEA4.HEATOK;
+    IF HEA4.HEATOK <> PN_MEM[4] THEN
+        PN_MEM[4] := HEA4.HEATOK;
         IF HEA4.HEATOK THEN
-            transitions[14].markCandidate();
+            PN_TRANSITIONS[14].markCandidate();
         END_IF;
     END_IF;
-    IF MIX4.MIXOK <> MEM[5] THEN
-        MEM[5] := MIX4.MIXOK;
+    IF MIX4.MIXOK <> PN_MEM[5] THEN
+        PN_MEM[5] := MIX4.MIXOK;
         IF MIX4.MIXOK THEN
-            transitions[15].markCandidate();
+            PN_TRANSITIONS[15].markCandidate();
         END_IF;
     END_IF;
-    IF EMP4.EMPTYOK <> MEM[6] THEN
-        MEM[6] := EMP4.EMPTYOK;
+    IF EMP4.EMPTYOK <> PN_MEM[6] THEN
+        PN_MEM[6] := EMP4.EMPTYOK;
         IF EMP4.EMPTYOK THEN
-            transitions[16].markCandidate();
+            PN_TRANSITIONS[16].markCandidate();
         END_IF;
     END_IF;
-    IF FIL2.FILLOK <> MEM[7] THEN
-        MEM[7] := FIL2.FILLOK;
+    IF FIL2.FILLOK <> PN_MEM[7] THEN
+        PN_MEM[7] := FIL2.FILLOK;
         IF FIL2.FILLOK THEN
-            transitions[17].markCandidate();
+            PN_TRANSITIONS[17].markCandidate();
         END_IF;
     END_IF;
-    IF HEA2.HEATOK <> MEM[8] THEN
-        MEM[8] := HEA2.HEATOK;
+    IF HEA2.HEATOK <> PN_MEM[8] THEN
+        PN_MEM[8] := HEA2.HEATOK;
         IF HEA2.HEATOK THEN
-            transitions[18].markCandidate();
+            PN_TRANSITIONS[18].markCandidate();
         END_IF;
     END_IF;
-    IF EMP2.EMPTYOK <> MEM[9] THEN
-        MEM[9] := EMP2.EMPTYOK;
+    IF EMP2.EMPTYOK <> PN_MEM[9] THEN
+        PN_MEM[9] := EMP2.EMPTYOK;
         IF EMP2.EMPTYOK THEN
-            transitions[19].markCandidate();
+            PN_TRANSITIONS[19].markCandidate();
         END_IF;
     END_IF;
-    IF FIL3.FILLOK <> MEM[10] THEN
-        MEM[10] := FIL3.FILLOK;
+    IF FIL3.FILLOK <> PN_MEM[10] THEN
+        PN_MEM[10] := FIL3.FILLOK;
         IF FIL3.FILLOK THEN
-            transitions[20].markCandidate();
+            PN_TRANSITIONS[20].markCandidate();
         END_IF;
     END_IF;
-    IF MIX3.MIXOK <> MEM[11] THEN
-        MEM[11] := MIX3.MIXOK;
+    IF MIX3.MIXOK <> PN_MEM[11] THEN
+        PN_MEM[11] := MIX3.MIXOK;
         IF MIX3.MIXOK THEN
-            transitions[21].markCandidate();
+            PN_TRANSITIONS[21].markCandidate();
         END_IF;
     END_IF;
-    IF EMP3.EMPTYOK <> MEM[12] THEN
-        MEM[12] := EMP3.EMPTYOK;
+    IF EMP3.EMPTYOK <> PN_MEM[12] THEN
+        PN_MEM[12] := EMP3.EMPTYOK;
         IF EMP3.EMPTYOK THEN
-            transitions[22].markCandidate();
+            PN_TRANSITIONS[22].markCandidate();
         END_IF;
     END_IF;
-    IF POWER <> MEM[13] THEN
-        MEM[13] := POWER;
+    IF POWER <> PN_MEM[13] THEN
+        PN_MEM[13] := POWER;
         IF NOT POWER THEN
-            transitions[4].markCandidate();
-            transitions[9].markCandidate();
+            PN_TRANSITIONS[4].markCandidate();
+            PN_TRANSITIONS[9].markCandidate();
         END_IF;
     END_IF;
 END_IF;
 (* 2. uncontrollable phase: triggered and enabled fires; a rising edge that finds the transition disabled is a FAULT *)
-IF ANY_U THEN
-    ANY_U := FALSE;
-    IF CG_U[1] THEN
-        CG_U[1] := FALSE;
+IF PN_ANY_U THEN
+    PN_ANY_U := FALSE;
+    IF PN_CG_U[1] THEN
+        PN_CG_U[1] := FALSE;
         (* t11 END_FIL1 [uncontrollable, priority 10, rising FIL1.FILLOK]: pre S1_filling*1; post S1_full*1 *)
-        IF transitions[11].CANDIDATE THEN
-            transitions[11].CANDIDATE := FALSE;
-            IF transitions[11].enabled() THEN
-                IF transitions[11].fire() THEN
+        IF PN_TRANSITIONS[11].CANDIDATE THEN
+            PN_TRANSITIONS[11].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[11].enabled() THEN
+                IF PN_TRANSITIONS[11].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -222,14 +222,14 @@ IF ANY_U THEN
             ELSE
                 FAULT[1] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t12 END_EMP1 [uncontrollable, priority 11, rising EMP1.EMPTYOK]: pre S1_emptying*1; post S1_emptied*1 *)
-        IF transitions[12].CANDIDATE THEN
-            transitions[12].CANDIDATE := FALSE;
-            IF transitions[12].enabled() THEN
-                IF transitions[12].fire() THEN
+        IF PN_TRANSITIONS[12].CANDIDATE THEN
+            PN_TRANSITIONS[12].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[12].enabled() THEN
+                IF PN_TRANSITIONS[12].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -237,14 +237,14 @@ IF ANY_U THEN
             ELSE
                 FAULT[2] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t13 END_FIL4 [uncontrollable, priority 12, rising FIL4.FILLOK]: pre S4_filling*1; post S4_filled*1 *)
-        IF transitions[13].CANDIDATE THEN
-            transitions[13].CANDIDATE := FALSE;
-            IF transitions[13].enabled() THEN
-                IF transitions[13].fire() THEN
+        IF PN_TRANSITIONS[13].CANDIDATE THEN
+            PN_TRANSITIONS[13].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[13].enabled() THEN
+                IF PN_TRANSITIONS[13].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -252,14 +252,14 @@ IF ANY_U THEN
             ELSE
                 FAULT[3] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t14 END_HEA4 [uncontrollable, priority 13, rising HEA4.HEATOK]: pre S4_heating*1; post S4_hot*1 *)
-        IF transitions[14].CANDIDATE THEN
-            transitions[14].CANDIDATE := FALSE;
-            IF transitions[14].enabled() THEN
-                IF transitions[14].fire() THEN
+        IF PN_TRANSITIONS[14].CANDIDATE THEN
+            PN_TRANSITIONS[14].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[14].enabled() THEN
+                IF PN_TRANSITIONS[14].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -267,14 +267,14 @@ IF ANY_U THEN
             ELSE
                 FAULT[4] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t15 END_MIX4 [uncontrollable, priority 14, rising MIX4.MIXOK]: pre S4_mixing*1; post S4_mixed*1, mon_power*1 *)
-        IF transitions[15].CANDIDATE THEN
-            transitions[15].CANDIDATE := FALSE;
-            IF transitions[15].enabled() THEN
-                IF transitions[15].fire() THEN
+        IF PN_TRANSITIONS[15].CANDIDATE THEN
+            PN_TRANSITIONS[15].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[15].enabled() THEN
+                IF PN_TRANSITIONS[15].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -282,14 +282,14 @@ IF ANY_U THEN
             ELSE
                 FAULT[5] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t16 END_EMP4 [uncontrollable, priority 15, rising EMP4.EMPTYOK]: pre S4_emptying*1; post S1_ready*1 *)
-        IF transitions[16].CANDIDATE THEN
-            transitions[16].CANDIDATE := FALSE;
-            IF transitions[16].enabled() THEN
-                IF transitions[16].fire() THEN
+        IF PN_TRANSITIONS[16].CANDIDATE THEN
+            PN_TRANSITIONS[16].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[16].enabled() THEN
+                IF PN_TRANSITIONS[16].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -297,14 +297,14 @@ IF ANY_U THEN
             ELSE
                 FAULT[6] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t17 END_FIL2 [uncontrollable, priority 16, rising FIL2.FILLOK]: pre S2_filling*1; post S2_full*1 *)
-        IF transitions[17].CANDIDATE THEN
-            transitions[17].CANDIDATE := FALSE;
-            IF transitions[17].enabled() THEN
-                IF transitions[17].fire() THEN
+        IF PN_TRANSITIONS[17].CANDIDATE THEN
+            PN_TRANSITIONS[17].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[17].enabled() THEN
+                IF PN_TRANSITIONS[17].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -312,14 +312,14 @@ IF ANY_U THEN
             ELSE
                 FAULT[7] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t18 END_HEA2 [uncontrollable, priority 17, rising HEA2.HEATOK]: pre S2_heating*1; post S2_hot*1 *)
-        IF transitions[18].CANDIDATE THEN
-            transitions[18].CANDIDATE := FALSE;
-            IF transitions[18].enabled() THEN
-                IF transitions[18].fire() THEN
+        IF PN_TRANSITIONS[18].CANDIDATE THEN
+            PN_TRANSITIONS[18].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[18].enabled() THEN
+                IF PN_TRANSITIONS[18].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -327,14 +327,14 @@ IF ANY_U THEN
             ELSE
                 FAULT[8] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t19 END_EMP2 [uncontrollable, priority 18, rising EMP2.EMPTYOK]: pre S2_emptying*1; post S2_emptied*1 *)
-        IF transitions[19].CANDIDATE THEN
-            transitions[19].CANDIDATE := FALSE;
-            IF transitions[19].enabled() THEN
-                IF transitions[19].fire() THEN
+        IF PN_TRANSITIONS[19].CANDIDATE THEN
+            PN_TRANSITIONS[19].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[19].enabled() THEN
+                IF PN_TRANSITIONS[19].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -342,14 +342,14 @@ IF ANY_U THEN
             ELSE
                 FAULT[9] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t20 END_FIL3 [uncontrollable, priority 19, rising FIL3.FILLOK]: pre S3_filling*1; post S3_filled*1 *)
-        IF transitions[20].CANDIDATE THEN
-            transitions[20].CANDIDATE := FALSE;
-            IF transitions[20].enabled() THEN
-                IF transitions[20].fire() THEN
+        IF PN_TRANSITIONS[20].CANDIDATE THEN
+            PN_TRANSITIONS[20].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[20].enabled() THEN
+                IF PN_TRANSITIONS[20].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -357,14 +357,14 @@ IF ANY_U THEN
             ELSE
                 FAULT[10] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t21 END_MIX3 [uncontrollable, priority 20, rising MIX3.MIXOK]: pre S3_mixing*1; post S3_mixed*1, mon_power*1 *)
-        IF transitions[21].CANDIDATE THEN
-            transitions[21].CANDIDATE := FALSE;
-            IF transitions[21].enabled() THEN
-                IF transitions[21].fire() THEN
+        IF PN_TRANSITIONS[21].CANDIDATE THEN
+            PN_TRANSITIONS[21].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[21].enabled() THEN
+                IF PN_TRANSITIONS[21].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -372,14 +372,14 @@ IF ANY_U THEN
             ELSE
                 FAULT[11] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
         (* t22 END_EMP3 [uncontrollable, priority 21, rising EMP3.EMPTYOK]: pre S3_emptying*1; post S2_ready*1 *)
-        IF transitions[22].CANDIDATE THEN
-            transitions[22].CANDIDATE := FALSE;
-            IF transitions[22].enabled() THEN
-                IF transitions[22].fire() THEN
+        IF PN_TRANSITIONS[22].CANDIDATE THEN
+            PN_TRANSITIONS[22].CANDIDATE := FALSE;
+            IF PN_TRANSITIONS[22].enabled() THEN
+                IF PN_TRANSITIONS[22].fire() THEN
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -387,24 +387,24 @@ IF ANY_U THEN
             ELSE
                 FAULT[12] := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
-                FAULT_PENDING := TRUE;
+                PN_FAULT_PENDING := TRUE;
             END_IF;
         END_IF;
     END_IF;
 END_IF;
 (* 4. controllable phase: one pass in priority order; a firing pulses its request *)
-IF ANY_C THEN
-    ANY_C := FALSE;
-    IF CG_C[1] THEN
-        CG_C[1] := FALSE;
+IF PN_ANY_C THEN
+    PN_ANY_C := FALSE;
+    IF PN_CG_C[1] THEN
+        PN_CG_C[1] := FALSE;
         (* t1 REQ_FIL1 [controllable, priority 0]: pre S1_ready*1; post S1_filling*1 *)
-        IF transitions[1].CANDIDATE THEN
-            transitions[1].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[1].CANDIDATE THEN
+            PN_TRANSITIONS[1].CANDIDATE := FALSE;
             REQ_FIL1 := FALSE;
-            IF transitions[1].enabled() THEN
-                IF transitions[1].fire() THEN
+            IF PN_TRANSITIONS[1].enabled() THEN
+                IF PN_TRANSITIONS[1].fire() THEN
                     REQ_FIL1 := TRUE;
-                    transitions[1].markCandidate();
+                    PN_TRANSITIONS[1].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -412,13 +412,13 @@ IF ANY_C THEN
             END_IF;
         END_IF;
         (* t2 REQ_POUR_S1_S4 [controllable, priority 1]: pre S1_full*1, mon_pipe*1; post S4_filling*1, S1_emptying*1 *)
-        IF transitions[2].CANDIDATE THEN
-            transitions[2].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[2].CANDIDATE THEN
+            PN_TRANSITIONS[2].CANDIDATE := FALSE;
             REQ_POUR_S1_S4 := FALSE;
-            IF transitions[2].enabled() THEN
-                IF transitions[2].fire() THEN
+            IF PN_TRANSITIONS[2].enabled() THEN
+                IF PN_TRANSITIONS[2].fire() THEN
                     REQ_POUR_S1_S4 := TRUE;
-                    transitions[2].markCandidate();
+                    PN_TRANSITIONS[2].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -426,13 +426,13 @@ IF ANY_C THEN
             END_IF;
         END_IF;
         (* t3 REQ_HEA4 [controllable, priority 2]: pre S4_filled*1, S1_emptied*1; post S4_heating*1, mon_pipe*1 *)
-        IF transitions[3].CANDIDATE THEN
-            transitions[3].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[3].CANDIDATE THEN
+            PN_TRANSITIONS[3].CANDIDATE := FALSE;
             REQ_HEA4 := FALSE;
-            IF transitions[3].enabled() THEN
-                IF transitions[3].fire() THEN
+            IF PN_TRANSITIONS[3].enabled() THEN
+                IF PN_TRANSITIONS[3].fire() THEN
                     REQ_HEA4 := TRUE;
-                    transitions[3].markCandidate();
+                    PN_TRANSITIONS[3].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -440,13 +440,13 @@ IF ANY_C THEN
             END_IF;
         END_IF;
         (* t4 REQ_MIX4 [controllable, priority 3]: pre S4_hot*1, mon_power*1; post S4_mixing*1 *)
-        IF transitions[4].CANDIDATE THEN
-            transitions[4].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[4].CANDIDATE THEN
+            PN_TRANSITIONS[4].CANDIDATE := FALSE;
             REQ_MIX4 := FALSE;
-            IF transitions[4].enabled() THEN
-                IF transitions[4].fire() THEN
+            IF PN_TRANSITIONS[4].enabled() THEN
+                IF PN_TRANSITIONS[4].fire() THEN
                     REQ_MIX4 := TRUE;
-                    transitions[4].markCandidate();
+                    PN_TRANSITIONS[4].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -454,13 +454,13 @@ IF ANY_C THEN
             END_IF;
         END_IF;
         (* t5 REQ_EMP4 [controllable, priority 4]: pre S4_mixed*1; post S4_emptying*1 *)
-        IF transitions[5].CANDIDATE THEN
-            transitions[5].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[5].CANDIDATE THEN
+            PN_TRANSITIONS[5].CANDIDATE := FALSE;
             REQ_EMP4 := FALSE;
-            IF transitions[5].enabled() THEN
-                IF transitions[5].fire() THEN
+            IF PN_TRANSITIONS[5].enabled() THEN
+                IF PN_TRANSITIONS[5].fire() THEN
                     REQ_EMP4 := TRUE;
-                    transitions[5].markCandidate();
+                    PN_TRANSITIONS[5].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -468,13 +468,13 @@ IF ANY_C THEN
             END_IF;
         END_IF;
         (* t6 REQ_FIL2 [controllable, priority 5]: pre S2_ready*1; post S2_filling*1 *)
-        IF transitions[6].CANDIDATE THEN
-            transitions[6].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[6].CANDIDATE THEN
+            PN_TRANSITIONS[6].CANDIDATE := FALSE;
             REQ_FIL2 := FALSE;
-            IF transitions[6].enabled() THEN
-                IF transitions[6].fire() THEN
+            IF PN_TRANSITIONS[6].enabled() THEN
+                IF PN_TRANSITIONS[6].fire() THEN
                     REQ_FIL2 := TRUE;
-                    transitions[6].markCandidate();
+                    PN_TRANSITIONS[6].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -482,13 +482,13 @@ IF ANY_C THEN
             END_IF;
         END_IF;
         (* t7 REQ_HEA2 [controllable, priority 6]: pre S2_full*1; post S2_heating*1 *)
-        IF transitions[7].CANDIDATE THEN
-            transitions[7].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[7].CANDIDATE THEN
+            PN_TRANSITIONS[7].CANDIDATE := FALSE;
             REQ_HEA2 := FALSE;
-            IF transitions[7].enabled() THEN
-                IF transitions[7].fire() THEN
+            IF PN_TRANSITIONS[7].enabled() THEN
+                IF PN_TRANSITIONS[7].fire() THEN
                     REQ_HEA2 := TRUE;
-                    transitions[7].markCandidate();
+                    PN_TRANSITIONS[7].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -496,13 +496,13 @@ IF ANY_C THEN
             END_IF;
         END_IF;
         (* t8 REQ_POUR_S2_S3 [controllable, priority 7]: pre S2_hot*1, mon_pipe*1; post S3_filling*1, S2_emptying*1 *)
-        IF transitions[8].CANDIDATE THEN
-            transitions[8].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[8].CANDIDATE THEN
+            PN_TRANSITIONS[8].CANDIDATE := FALSE;
             REQ_POUR_S2_S3 := FALSE;
-            IF transitions[8].enabled() THEN
-                IF transitions[8].fire() THEN
+            IF PN_TRANSITIONS[8].enabled() THEN
+                IF PN_TRANSITIONS[8].fire() THEN
                     REQ_POUR_S2_S3 := TRUE;
-                    transitions[8].markCandidate();
+                    PN_TRANSITIONS[8].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -510,13 +510,13 @@ IF ANY_C THEN
             END_IF;
         END_IF;
         (* t9 REQ_MIX3 [controllable, priority 8]: pre S3_filled*1, S2_emptied*1, mon_power*1; post S3_mixing*1, mon_pipe*1 *)
-        IF transitions[9].CANDIDATE THEN
-            transitions[9].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[9].CANDIDATE THEN
+            PN_TRANSITIONS[9].CANDIDATE := FALSE;
             REQ_MIX3 := FALSE;
-            IF transitions[9].enabled() THEN
-                IF transitions[9].fire() THEN
+            IF PN_TRANSITIONS[9].enabled() THEN
+                IF PN_TRANSITIONS[9].fire() THEN
                     REQ_MIX3 := TRUE;
-                    transitions[9].markCandidate();
+                    PN_TRANSITIONS[9].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -524,13 +524,13 @@ IF ANY_C THEN
             END_IF;
         END_IF;
         (* t10 REQ_EMP3 [controllable, priority 9]: pre S3_mixed*1; post S3_emptying*1 *)
-        IF transitions[10].CANDIDATE THEN
-            transitions[10].CANDIDATE := FALSE;
+        IF PN_TRANSITIONS[10].CANDIDATE THEN
+            PN_TRANSITIONS[10].CANDIDATE := FALSE;
             REQ_EMP3 := FALSE;
-            IF transitions[10].enabled() THEN
-                IF transitions[10].fire() THEN
+            IF PN_TRANSITIONS[10].enabled() THEN
+                IF PN_TRANSITIONS[10].fire() THEN
                     REQ_EMP3 := TRUE;
-                    transitions[10].markCandidate();
+                    PN_TRANSITIONS[10].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;

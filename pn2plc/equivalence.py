@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import itertools
 import random
-import re
 import shutil
 import tempfile
 from dataclasses import dataclass, field
@@ -51,6 +50,7 @@ class EmittedEngine:
         hand edits); ``extra_files``: ST sources of FB types that replace the interface-only
         stubs of external types."""
         from pn2plc.codegen import generate
+        from pn2plc.codegen.generate import pointer_type
         from pn2plc.st import Runtime, load_project
 
         self.net = net
@@ -61,7 +61,8 @@ class EmittedEngine:
         else:
             mapping, emitted = read_artefact(artefact)
         provided = {name.rsplit(".", 1)[0].upper() for name in (extra_files or {})}
-        emitted.update({name: text for name, text in external_stubs(self.project.plan).items()
+        stubs = external_stubs(self.project.plan, pointer_type(self.project.target)[1])
+        emitted.update({name: text for name, text in stubs.items()
                         if name[len("external_"):].rsplit(".", 1)[0].upper() not in provided})
         emitted.update(extra_files or {})
         self._folder = Path(tempfile.mkdtemp(prefix="pn2plc-run-"))
@@ -158,45 +159,21 @@ def read_artefact(folder) -> tuple[dict, dict[str, bytes]]:
 
 # --- external FB types ------------------------------------------------------------
 
-def _stub_type(value: str, types_of: Mapping[str, str]) -> str:
-    match = re.fullmatch(r"ADR\((\w+)\)", value)
-    if match:
-        return f"POINTER TO {types_of[match.group(1)]}"
-    if value in ("TRUE", "FALSE") or value.startswith("%I") or value.startswith("%Q"):
-        return "BOOL"
-    if re.fullmatch(r"(T|TIME)#.*", value, re.IGNORECASE):
-        return "TIME"
-    if re.fullmatch(r"-?\d+", value):
-        return "DINT"
-    return "REAL"
+def external_stubs(plan, pointer_type: str = "POINTER TO") -> dict[str, bytes]:
+    """One interface-only FUNCTION_BLOCK per external FB type of the plan: the
+    pins the program's header promises, each with one concrete type."""
+    from pn2plc.codegen.fb_interface import external_interfaces
 
-
-def external_stubs(plan) -> dict[str, bytes]:
-    """One interface-only FUNCTION_BLOCK per external FB type of the plan."""
-    types_of = {inst.name: inst.type for inst in plan.instances}
-    pins: dict[str, dict] = {}
-    for inst in plan.instances:
-        if not inst.external:
-            continue
-        spec = pins.setdefault(inst.type, {"inputs": {}, "outputs": {}})
-        for pin, _request in inst.requests:
-            spec["inputs"][pin] = "BOOL"
-        for pin, value in inst.bindings:
-            spec["inputs"].setdefault(pin, _stub_type(value, types_of))
-        for pin in inst.events:
-            spec["outputs"][pin] = "BOOL"
-        if inst.has_nservices:
-            spec["outputs"]["NSERVICES"] = "INT"
     files = {}
-    for fb_type, spec in sorted(pins.items()):
-        lines = [STUB_HEADER + f"FUNCTION_BLOCK {fb_type}"]
-        for section, variables in (("VAR_INPUT", spec["inputs"]), ("VAR_OUTPUT", spec["outputs"])):
-            if variables:
+    for fb in sorted(external_interfaces(plan, pointer_type), key=lambda fb: fb.type):
+        lines = [STUB_HEADER + f"FUNCTION_BLOCK {fb.type}"]
+        for section, pins in (("VAR_INPUT", fb.inputs), ("VAR_OUTPUT", fb.outputs)):
+            if pins:
                 lines.append(section)
-                lines += [f"    {name} : {typ};" for name, typ in variables.items()]
+                lines += [f"    {pin.name} : {pin.concrete_type};" for pin in pins.values()]
                 lines.append("END_VAR")
         lines.append("END_FUNCTION_BLOCK\n")
-        files[f"external_{fb_type}.st"] = "\n".join(lines).encode()
+        files[f"external_{fb.type}.st"] = "\n".join(lines).encode()
     return files
 
 

@@ -274,7 +274,9 @@ def emit(project: iec.Project, *, vendor: bool, creation: str, product_version: 
     xml = render("plcopen/project.xml.j2", namespace=NS_CODESYS if vendor else NS_TC6, vendor=vendor,
                  product_name="pn2plc", product_version=f"{product_version} {__version__}",
                  creation=creation, content_name=f"{project.name}.project", data_types=dts, pous=pous,
-                 interfaces=itfs, structure=structure, sfc_flags=SFC_FLAGS)
+                 interfaces=itfs, structure=structure, sfc_flags=SFC_FLAGS,
+                 # Texts sit in an XHTML element: CODESYS writes <xhtml>; Beremiz/OpenPLC read only <p>.
+                 text_element="xhtml" if vendor else "p")
     # Macros leave blank lines where optional parts are absent; code texts are still tokens here.
     xml = "\n".join(line for line in xml.split("\n") if line.strip())
     xml = texts.substitute(xml) + "\n"

@@ -6,6 +6,7 @@ contract demands, not the thesis' all-at-once update."""
 from __future__ import annotations
 
 from pn2plc.codegen import iec
+from pn2plc.codegen.names import comment_text
 from pn2plc.codegen.plan import NetPlan, is_switched
 from pn2plc.codegen.scan import flag_declarations, mark_statements, run_length
 
@@ -94,6 +95,16 @@ class FlatStyle:
 
     def preamble(self, plan: NetPlan, out) -> None:
         pass
+
+    def timer(self, plan: NetPlan, k: int) -> str:
+        # One TON per timed transition, not an array of them: IEC 61131-3 ed. 2
+        # compilers (matiec, for one) have no arrays of FB instances.
+        return f"PN_TMR_{k}"
+
+    def timer_variables(self, plan: NetPlan) -> list:
+        return [iec.Variable(self.timer(plan, k), iec.Derived("TON"), None,
+                             comment_text(f"on-delay of {plan.net.transitions[t].name}"))
+                for t, k in plan.timer_index.items()]
 
     def place_path(self, plan: NetPlan, p: int) -> str:
         return self.marking(p)

@@ -69,6 +69,14 @@ class OopStyle:
         out("END_IF;")
         return first, {p: first for p, _d in plan.net.change_arcs[t]}
 
+    def timer(self, plan: NetPlan, k: int) -> str:
+        return f"PN_TMR[{k}]"
+
+    def timer_variables(self, plan: NetPlan) -> list:
+        n_timed = len(plan.timer_index)
+        return [iec.Variable("PN_TMR", iec.Array(((1, n_timed),), iec.Derived("TON")), None,
+                             "one on-delay timer per timed transition")]
+
     def place_path(self, plan: NetPlan, p: int) -> str:
         return f"places[{p + 1}].MARKING"
 

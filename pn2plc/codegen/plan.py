@@ -9,6 +9,7 @@ proportional to what changed.
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, field
 
@@ -33,6 +34,11 @@ PROGRAM_INTERNAL = ("PN_K", "PN_CAND", "PN_MEM", "PN_TMR", "PN_TIMING", "PN_FAUL
                     "PN_M_INIT", "PN_T_PHASE", "PN_T_GROUP", "PN_T_ARMED", "PN_ARC_T", "PN_ARC_P", "PN_ARC_W",
                     "PN_ARC_KIND", "PN_LINK_P", "PN_LINK_T")
 PROGRAM_RESERVED = PROGRAM_INTERFACE + PROGRAM_INTERNAL
+
+
+def timer_names(net) -> tuple:
+    """The flat style's timers, one TON per timed transition: PN_TMR_1, PN_TMR_2, ..."""
+    return tuple(f"PN_TMR_{k}" for k in range(1, len(net.indices_of_kind(TIMED)) + 1))
 # Names of the shipped library (POU and type names live in the project scope).
 LIBRARY_NAMES = ("PN_PLACE", "PN_TRANSITION", "PN_ARC", "PN_LINK", "PN_MARKING")
 
@@ -53,6 +59,7 @@ class InstancePlan:
     type: str
     initial: str | None  # '(PTSILO := ADR(S1), T_MIX := T#15s)'
     bindings: list  # [(input pin, value text)]
+    pointers: dict = field(default_factory=dict)  # input pin -> IEC name of the instance it points to
     requests: list = field(default_factory=list)  # [(pin, request variable)]
     events: list = field(default_factory=list)  # [pin]
     call: str = "event"  # event | always | never
@@ -151,14 +158,22 @@ def marking_type_for(net, bounds) -> tuple[str, int, bool]:
     return "DINT", DINT_MAX, True
 
 
+LINT_MAX = 2 ** 63 - 1
+
+
 def _literal(value, element: str) -> str:
+    """The IEC literal of an FB parameter: it becomes part of the instance's initialiser."""
     if isinstance(value, bool):
         return "TRUE" if value else "FALSE"
     if isinstance(value, int):
+        if abs(value) > LINT_MAX:
+            raise Pn2plcError(f"parameter {value} does not fit a LINT", element=element)
         return str(value)
     if isinstance(value, float):
-        text = repr(value)
-        return text if "." in text or "e" in text else text + ".0"
+        if not math.isfinite(value):
+            raise Pn2plcError(f"parameter {value!r} is not a finite number", element=element)
+        mantissa, _, exponent = repr(value).partition("e")  # IEC wants 1.0E+20, not 1e+20
+        return (mantissa if "." in mantissa else mantissa + ".0") + (f"E{exponent}" if exponent else "")
     if isinstance(value, str):
         if re.match(r"^(T|TIME|LT|LTIME)#[0-9a-zA-Z_.]+$", value, re.IGNORECASE):
             from pn2plc.model import parse_duration
@@ -166,18 +181,22 @@ def _literal(value, element: str) -> str:
                 return format_duration(parse_duration(value))
             except ValueError as exc:
                 raise Pn2plcError(str(exc), element=element) from None
-        if re.match(r"^%[IQM][XBWD]?[0-9.]+$", value):
-            return value
+        if value.startswith("%"):
+            raise Pn2plcError(f"cannot bind {value!r}: an initial value cannot be a direct address; map the FB's "
+                              f"input in the PLC's I/O configuration (or declare it AT {value} in the FB)",
+                              element=element)
     raise Pn2plcError(f"cannot use {value!r} as an FB parameter (expected a number, TRUE/FALSE, a duration "
-                      f"such as T#2s, a direct address such as %IX0.5 or the name of another instance)",
-                      element=element)
+                      f"such as T#2s or the name of another instance)", element=element)
 
 
-def plan_net(net, bounds=None, library=None) -> NetPlan:
-    """Decide names, interface and bindings for the coordination program of ``net``."""
+def plan_net(net, bounds=None, library=None, address_operator: str = "ADR") -> NetPlan:
+    """Decide names, interface and bindings for the coordination program of ``net``.
+
+    ``address_operator`` writes a pointer binding: ``ADR`` (CODESYS, ``POINTER TO``)
+    or ``REF`` (IEC 61131-3 ed. 3, ``REF_TO``)."""
     library = library or {}
     instances_spec = dict(net.instances or {})
-    namer = Namer(PROGRAM_RESERVED + LIBRARY_NAMES)
+    namer = Namer(PROGRAM_RESERVED + timer_names(net) + LIBRARY_NAMES)
     prog = program_name(net)
     if namer.taken(prog):
         prog = prog + "_PRG"
@@ -274,7 +293,7 @@ def plan_net(net, bounds=None, library=None) -> NetPlan:
         lib = library.get(fb_type.upper())
         pin_map = (lib or {}).get("bindings", {})
         call = "event" if inst_requests[original] else "never"
-        bindings = []
+        bindings, pointers = [], {}
         for key, value in spec.items():
             if key == "type":
                 continue
@@ -285,7 +304,8 @@ def plan_net(net, bounds=None, library=None) -> NetPlan:
                 continue
             if isinstance(value, str) and value in instances_spec:
                 pin = pin_map.get(key) or (key if key.isupper() else "PT" + key.upper())
-                text = f"ADR({inst_names[value]})"
+                text = f"{address_operator}({inst_names[value]})"
+                pointers[pin] = inst_names[value]
             else:
                 pin = pin_map.get(key) or key.upper()
                 text = _literal(value, element)
@@ -296,7 +316,7 @@ def plan_net(net, bounds=None, library=None) -> NetPlan:
         outputs = (lib or {}).get("outputs")
         instances.append(InstancePlan(
             name=inst_names[original], original=original, type=fb_type, initial=initial, bindings=bindings,
-            requests=inst_requests[original], events=inst_events[original], call=call,
+            pointers=pointers, requests=inst_requests[original], events=inst_events[original], call=call,
             has_nservices=("NSERVICES" in outputs) if outputs is not None else True,
             external=lib is None))
 
@@ -352,5 +372,5 @@ def is_switched(net, p: int) -> bool:
     return place.kind == MONITOR and bool(place.switch)
 
 
-__all__ = ["NetPlan", "InstancePlan", "Source", "plan_net", "program_name", "marking_type_for", "is_switched",
+__all__ = ["NetPlan", "timer_names", "InstancePlan", "Source", "plan_net", "program_name", "marking_type_for", "is_switched",
            "GROUP_SIZE", "PROGRAM_INTERFACE", "PROGRAM_INTERNAL", "PROGRAM_RESERVED"]

@@ -37,13 +37,28 @@ def _mapping_skeleton(plan: NetPlan, style) -> dict:
             entry["signal"] = {"origin": src.origin, "path": src.expr}
         else:
             entry["delay_ms"] = t.delay_ms
-            entry["timer"] = f"PN_TMR[{plan.timer_index[i]}]"
+            entry["timer"] = style.timer(plan, plan.timer_index[i])
         transitions[t.name] = entry
     instances = {i.original: {"name": i.name, "type": i.type, "external": i.external, "call": i.call,
                               "line": None} for i in plan.instances}
     watched = [s for s in range(len(plan.sources)) if plan.on_rise.get(s) or plan.on_fall.get(s)]
     return {"places": places, "transitions": transitions, "instances": instances,
             "_mem": {s: k + 1 for k, s in enumerate(watched)}}
+
+
+def declaration_order(instances) -> list:
+    """Instances in net order, except that an instance is declared after the
+    instances its pointer bindings name (some compilers resolve initialisers in
+    declaration order). A cycle of bindings keeps the net order."""
+    pending = list(instances)
+    done: set = set()
+    out = []
+    while pending:
+        ready = next((i for i in pending if set(i.pointers.values()) <= done | {i.name}), pending[0])
+        pending.remove(ready)
+        done.add(ready.name)
+        out.append(ready)
+    return out
 
 
 def build_program(plan: NetPlan, style, header: str) -> tuple[iec.Pou, dict]:
@@ -60,7 +75,7 @@ def build_program(plan: NetPlan, style, header: str) -> tuple[iec.Pou, dict]:
     svars = style.variables(plan)
     outputs = list(svars.get("VAR_OUTPUT", []))
     local = []
-    for inst in plan.instances:
+    for inst in declaration_order(plan.instances):
         local.append(iec.Variable(inst.name, iec.Derived(inst.type), inst.initial,
                                   comment_text(inst.original) if inst.original != inst.name else None))
     for t, name in plan.requests.items():
@@ -79,8 +94,7 @@ def build_program(plan: NetPlan, style, header: str) -> tuple[iec.Pou, dict]:
                                   "value of each watched input in the previous scan"))
     n_timed = len(plan.timer_index)
     if n_timed:
-        local.append(iec.Variable("PN_TMR", iec.Array(((1, n_timed),), iec.Derived("TON")), None,
-                                  "one on-delay timer per timed transition"))
+        local.extend(style.timer_variables(plan))
         local.append(iec.Variable("PN_TIMING", iec.Array(((1, n_timed),), BOOL), None, "timer running"))
     if n_u:
         local.append(iec.Variable("PN_FAULT_PENDING", BOOL, None))

@@ -32,6 +32,7 @@ class ArraySpec:
 class PointerSpec:
     base: object
     pos: Pos = (0, 0)
+    reference: bool = False  # IEC 61131-3 ed. 3 REF_TO (typed, no arithmetic, NULL)
 
 
 @dataclass

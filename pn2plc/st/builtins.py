@@ -1,5 +1,6 @@
 """Standard functions, compiled inline: conversions, arithmetic, selection, bit shifts, strings,
-and the CODESYS operators ADR, SIZEOF, __NEW, __DELETE, __ISVALIDREF.
+and the CODESYS operators ADR, SIZEOF, __NEW, __DELETE, __ISVALIDREF, and the
+IEC 61131-3 ed. 3 REF().
 
 A handler gets the compiler, the call node and the context, and returns (python code, type).
 """
@@ -267,6 +268,14 @@ def f_adr(comp, e, ctx):
     return p, T.PointerT(lv.type)
 
 
+def f_ref(comp, e, ctx):
+    """IEC 61131-3 ed. 3 REF(): the reference to a variable (never to a constant)."""
+    if len(e.args) != 1 or e.args[0].output or isinstance(e.args[0].value, A.Lit):
+        raise ctx.err("REF takes one variable", e.pos)
+    code, t = f_adr(comp, e, ctx)
+    return code, T.RefToT(t.base)
+
+
 def f_sizeof(comp, e, ctx):
     if len(e.args) != 1:
         raise ctx.err("SIZEOF takes one argument", e.pos)
@@ -344,7 +353,7 @@ _TABLE = {
     "MID": _strfn("_s_mid", "sii", T.StringT(255)), "INSERT": _strfn("_s_insert", "ssi", T.StringT(255)),
     "DELETE": _strfn("_s_delete", "sii", T.StringT(255)),
     "REPLACE": _strfn("_s_replace", "ssii", T.StringT(255)), "FIND": _strfn("_s_find", "ss", T.INT),
-    "ADR": f_adr, "SIZEOF": f_sizeof, "__NEW": f_new, "__DELETE": f_delete, "__ISVALIDREF": f_isvalidref,
+    "ADR": f_adr, "REF": f_ref, "SIZEOF": f_sizeof, "__NEW": f_new, "__DELETE": f_delete, "__ISVALIDREF": f_isvalidref,
     "__QUERYINTERFACE": f_queryinterface,
 }
 

@@ -408,7 +408,7 @@ class Compiler(StatementsMixin, ExpressionsMixin, CallsMixin):
 
 
 def _addressed_names(stmts) -> set:
-    """Names used as ADR(name...) anywhere in the statements."""
+    """Names used as ADR(name...) or REF(name...) anywhere in the statements."""
     out = set()
 
     def walk(node):
@@ -422,7 +422,7 @@ def _addressed_names(stmts) -> set:
             return
         if not hasattr(node, "__dataclass_fields__"):
             return
-        if isinstance(node, A.Call) and isinstance(node.func, A.Name) and node.func.name == "ADR" and node.args:
+        if isinstance(node, A.Call) and isinstance(node.func, A.Name) and node.func.name in ("ADR", "REF") and node.args:
             root = node.args[0].value
             while isinstance(root, (A.Member, A.Index)):
                 root = root.obj

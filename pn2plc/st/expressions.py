@@ -87,7 +87,7 @@ class ExpressionsMixin:
         if dk == "pointer":
             if sk == "pointer" or sk == "void":
                 return code
-            if sk == "int" and code in ("0",):
+            if sk == "int" and code in ("0",) and not isinstance(dst, T.RefToT):
                 return "None"
             raise ctx.err(f"cannot assign {src.name} to {dst.name}")
         if dk == "interface":
@@ -436,6 +436,8 @@ class ExpressionsMixin:
         if isinstance(r, LV):
             return self._as_value(r, ctx, e.pos)
         if r is None:
+            if e.name.upper() == "NULL":  # ed. 3 reference literal; not a keyword, CODESYS code uses the name
+                return "None", T.VOID
             lv = self.unknown_name(e, ctx)
             return lv.get(), lv.type
         raise ctx.err(f"'{e.name}' is not a value", e.pos)
@@ -512,7 +514,7 @@ class ExpressionsMixin:
                 raise ctx.err(f"'{op}' on pointers is not supported", e.pos)
             self._comparable(lt, rt, ctx, e)
             return f"({lc} {py} {rc})", T.BOOL
-        if op in ("+", "-") and lt.kind == "pointer" and rt.kind == "int":
+        if op in ("+", "-") and lt.kind == "pointer" and rt.kind == "int" and not isinstance(lt, T.RefToT):
             # byte-level pointer arithmetic, allowed in steps of the element size
             size = T.sizeof(lt.base) or 1
             return f"_padd({lc}, {rc if op == '+' else '-(' + rc + ')'}, {size})", lt

@@ -408,6 +408,8 @@ class Parser:
         if self.accept("POINTER"):
             self.expect("TO")
             return A.PointerSpec(self.parse_type_spec(), self.pos(start))
+        if self.accept("REF_TO"):
+            return A.PointerSpec(self.parse_type_spec(), self.pos(start), reference=True)
         if self.accept("REFERENCE"):
             self.expect("TO")
             return A.ReferenceSpec(self.parse_type_spec(), self.pos(start))

@@ -319,7 +319,8 @@ class Symbols:
                 dims.append((lo, hi))
             return T.ArrayT(dims, self.resolve(spec.elem, file, pou))
         if isinstance(spec, A.PointerSpec):
-            return T.PointerT(self.resolve(spec.base, file, pou))
+            base = self.resolve(spec.base, file, pou)
+            return T.RefToT(base) if spec.reference else T.PointerT(base)
         if isinstance(spec, A.ReferenceSpec):
             return T.RefT(self.resolve(spec.base, file, pou))
         if isinstance(spec, A.EnumSpec):

@@ -125,6 +125,14 @@ class PointerT(Type):
         self.name = f"POINTER TO {base.name}"
 
 
+class RefToT(PointerT):
+    """IEC 61131-3 ed. 3 ``REF_TO``: a pointer without arithmetic, set by REF() or NULL."""
+
+    def __init__(self, base):
+        super().__init__(base)
+        self.name = f"REF_TO {base.name}"
+
+
 class RefT(Type):
     kind = "ref"
     size = 8

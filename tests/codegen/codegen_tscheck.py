@@ -46,7 +46,7 @@ def xml_st_units(data: bytes) -> list[tuple[str, str]]:
     root = etree.fromstring(data, etree.XMLParser(huge_tree=True))
     units = []
     for el in root.iter():
-        if not isinstance(el.tag, str) or _local(el) != "xhtml":
+        if not isinstance(el.tag, str) or _local(el) not in ("xhtml", "p"):
             continue
         text = el.text or ""
         holder = el.getparent()

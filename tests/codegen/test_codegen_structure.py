@@ -79,7 +79,9 @@ def test_flat_interface_conventions():
     assert "AX1 : AXIS;" in text
     assert "IF start OR (DRV1.NSERVICES > 0) THEN" in text and "DRV1(REQ_RUN := start);" in text
     assert "deliver : BOOL;" in decl[1]  # VAR_OUTPUT block
-    assert "PN_TMR : ARRAY[1..1] OF TON;" in text
+    assert "PN_TMR_1 : TON; (* on-delay of cool *)" in text  # no ARRAY OF TON: ed. 2 compilers lack it
+    assert m["transitions"]["cool"]["timer"] == "PN_TMR_1"
+    assert text.index("AX1 : AXIS;") < text.index("DRV1 : DRIVE")  # pointer targets are declared first
 
 
 def test_mapping_lines_point_at_the_code():
@@ -171,9 +173,22 @@ def test_bad_bindings_are_located_errors():
     with pytest.raises(Pn2plcError, match="instance 'NOPE'") as e:
         generate(bad)
     assert e.value.element == "transition 'a'"
-    bad = PetriNet("x", base.places, [Transition("a", pre={"idle": 1})], instances={"F": {"type": "X", "p": [1]}})
-    with pytest.raises(Pn2plcError, match="cannot use"):
-        generate(bad)
+    for value, message in (([1], "cannot use"), ("%IX0.5", "cannot be a direct address"),
+                           (float("nan"), "not a finite number"), (2 ** 70, "does not fit a LINT")):
+        bad = PetriNet("x", base.places, [Transition("a", pre={"idle": 1})],
+                       instances={"F": {"type": "X", "p": value}})
+        with pytest.raises(Pn2plcError, match=message) as e:
+            generate(bad)
+        assert e.value.element == "instance 'F'"
+
+
+@pytest.mark.parametrize("value,text", [(1500, "1500"), (-3, "-3"), (60.0, "60.0"), (1e20, "1.0E+20"),
+                                        (2.5e-07, "2.5E-07"), (True, "TRUE"), ("T#1m30s", "T#1m30s")])
+def test_parameters_are_iec_literals(value, text):
+    base = reference_net()
+    net = PetriNet("x", base.places, [Transition("a", pre={"idle": 1})], instances={"F": {"type": "X", "P": value}})
+    project = generate(net, target="st", style="flat")
+    assert f"F : X := (P := {text});" in project.files["X_COORDINATION.st"].decode()
 
 
 def test_mapping_is_json_and_deterministic():
@@ -246,7 +261,7 @@ def _program_variables(project):
 def test_program_machinery_is_prefixed_and_listed(target, style, alloc):
     """Every variable of the coordination program is interface, PN_-prefixed
     machinery listed in PROGRAM_INTERNAL, or a name that comes from the net."""
-    from pn2plc.codegen.plan import PROGRAM_INTERFACE, PROGRAM_INTERNAL
+    from pn2plc.codegen.plan import PROGRAM_INTERFACE, PROGRAM_INTERNAL, timer_names
 
     project = generate(reference_net(), target=target, style=style, alloc=alloc)
     m = project.mapping
@@ -255,7 +270,7 @@ def test_program_machinery_is_prefixed_and_listed(target, style, alloc):
     for name in _program_variables(project):
         if name in from_net or name in PROGRAM_INTERFACE:
             continue
-        assert name.startswith("PN_") and name in PROGRAM_INTERNAL, name
+        assert name in PROGRAM_INTERNAL + timer_names(project.plan.net), name
 
 
 @pytest.mark.parametrize("target,style,alloc", COMBOS)
@@ -271,6 +286,7 @@ def test_net_names_like_the_old_machinery_names_are_kept(target, style, alloc):
     project = generate(net, target=target, style=style, alloc=alloc)
     m = project.mapping
     assert sorted(i["name"] for i in m["inputs"]) == ["CAND", "K", "TMR"]
+    assert "PN_TMR_1" in _program_variables(project) or "PN_TMR" in _program_variables(project)
     assert m["transitions"]["READY"]["request"] == "READY"
     assert m["transitions"]["transitions"]["request"] == "transitions"
     assert m["instances"]["MEM"]["name"] == "MEM"

@@ -245,3 +245,18 @@ def test_emitted_sfc_runs_in_the_iec_runtime(vendor):
             assert rt.read("lamp")  # N action of Run
     # the divergence tries 'stop AND NOT go' before 'NOT go' (left-to-right priority)
     assert active == ["Init", "Run", "Run", "Run", "Halt", "Init"]
+
+
+@pytest.mark.parametrize("target,element", [("plcopen", "p"), ("codesys", "xhtml")])
+def test_texts_sit_in_the_xhtml_element_each_importer_reads(target, element):
+    """CODESYS writes <xhtml>; Beremiz/OpenPLC's importer reads only a <p> directly
+    under ST and documentation (both are formattedText: any XHTML element)."""
+    project = generate(reference_net(), target=target, style="flat")
+    root = etree.fromstring(next(iter(project.files.values())))
+    holders = [el for el in root.iter() if isinstance(el.tag, str) and etree.QName(el).localname in
+               ("ST", "documentation")]
+    assert len(holders) > 5
+    for el in holders:
+        kids = [etree.QName(k).localname for k in el if isinstance(k.tag, str)]
+        assert kids == [element], (etree.QName(el).localname, kids)
+        assert etree.QName(el[0]).namespace == "http://www.w3.org/1999/xhtml"

@@ -104,6 +104,41 @@ END_PROGRAM"""
     assert rt.read("v") == 2 and rt.read("arr[4]") == 40 and rt.read("w") == 3 and rt.read("isnull") is True
 
 
+def test_ed3_references_ref_to_ref_and_null():
+    """IEC 61131-3 ed. 3 references: REF_TO, REF(), NULL, dereference with ^,
+    also in an FB instance initialiser (the plcopen target's pointer bindings)."""
+    src = """FUNCTION_BLOCK SILO VAR_OUTPUT level : INT; END_VAR END_FUNCTION_BLOCK
+FUNCTION_BLOCK FILLING
+VAR_INPUT PTSILO : REF_TO SILO; END_VAR
+IF PTSILO <> NULL THEN PTSILO^.level := PTSILO^.level + 10; END_IF
+END_FUNCTION_BLOCK
+PROGRAM MAIN
+VAR S1 : SILO; FIL1 : FILLING := (PTSILO := REF(S1)); IDLE : FILLING;
+    r : REF_TO INT; x : INT := 5; wasnull, isnull : BOOL; END_VAR
+wasnull := r = NULL;
+r := REF(x);
+r^ := r^ + 1;
+isnull := NULL = r;
+FIL1();
+IDLE();
+END_PROGRAM"""
+    rt = run(src, scans=2)
+    assert rt.read("S1.level") == 20 and rt.read("x") == 7
+    assert rt.read("wasnull") is False and rt.read("isnull") is False
+
+
+@pytest.mark.parametrize("body,msg", [
+    ("r := 0;", "cannot assign"),
+    ("r := REF(5);", "REF takes one variable"),
+    ("r := REF(x) + 2;", "'+' on REF_TO INT"),
+])
+def test_ed3_references_refuse_what_the_standard_refuses(body, msg):
+    src = f"PROGRAM MAIN VAR r : REF_TO INT; x : INT; END_VAR {body} END_PROGRAM"
+    with pytest.raises(StError) as ei:
+        run(src)
+    assert msg in str(ei.value)
+
+
 def test_new_delete_and_references():
     src = """FUNCTION_BLOCK FB_C VAR_OUTPUT n : INT; END_VAR n := n + 1; END_FUNCTION_BLOCK
 PROGRAM MAIN

@@ -890,6 +890,11 @@ END_VAR</xhtml>
             </variable>
           </outputVars>
           <localVars>
+            <variable name="AX1">
+              <type>
+                <derived name="AXIS" />
+              </type>
+            </variable>
             <variable name="DRV1">
               <type>
                 <derived name="DRIVE" />
@@ -904,11 +909,6 @@ END_VAR</xhtml>
                   </value>
                 </structValue>
               </initialValue>
-            </variable>
-            <variable name="AX1">
-              <type>
-                <derived name="AXIS" />
-              </type>
             </variable>
             <variable name="start">
               <type>
@@ -1312,7 +1312,18 @@ END_VAR</xhtml>
    Net: cell
    Input: (not from a file)
    Target: codesys; style: oop; alloc: static
-   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).</xhtml>
+   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
+   Call CELL_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
+   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle.
+   External FB types: not generated; the project must provide them with at least these pins.
+     FUNCTION_BLOCK DRIVE (instances DRV1)
+       VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
+       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance (DRV1: AX1)
+       VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
+       VAR_OUTPUT RUNOK : BOOL - completion: fires its transition (finish: rising edge)
+       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB
+     FUNCTION_BLOCK AXIS (instances AX1)
+       (no pins used: declared only)</xhtml>
           </documentation>
         </interface>
         <body>
@@ -1486,7 +1497,18 @@ END_IF;</xhtml>
    Net: cell
    Input: (not from a file)
    Target: codesys; style: oop; alloc: static
-   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md). *)
+   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
+   Call CELL_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
+   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle.
+   External FB types: not generated; the project must provide them with at least these pins.
+     FUNCTION_BLOCK DRIVE (instances DRV1)
+       VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
+       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance (DRV1: AX1)
+       VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
+       VAR_OUTPUT RUNOK : BOOL - completion: fires its transition (finish: rising edge)
+       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB
+     FUNCTION_BLOCK AXIS (instances AX1)
+       (no pins used: declared only) *)
 PROGRAM CELL_COORDINATION
 VAR_INPUT
     LOW : BOOL;
@@ -1501,8 +1523,8 @@ VAR_OUTPUT
     OVERFLOW : BOOL; (* latched: a firing was refused, a marking would overflow *)
 END_VAR
 VAR
-    DRV1 : DRIVE := (PTAXIS := ADR(AX1), SPEED := 1500);
     AX1 : AXIS;
+    DRV1 : DRIVE := (PTAXIS := ADR(AX1), SPEED := 1500);
     start : BOOL; (* request of start *)
     PN_TRANSITIONS : ARRAY[1..5] OF PN_TRANSITION;
     PN_ANY_U : BOOL := TRUE;

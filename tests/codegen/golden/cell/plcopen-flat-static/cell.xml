@@ -54,7 +54,7 @@
                 </arrayValue>
               </initialValue>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> marking, in the declaration order of the places</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> marking, in the declaration order of the places</p>
               </documentation>
             </variable>
             <variable name="deliver">
@@ -62,7 +62,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of deliver</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of deliver</p>
               </documentation>
             </variable>
             <variable name="FAULT">
@@ -75,7 +75,7 @@
                 </array>
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> TRUE for one scan: a rising event found its transition disabled</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> TRUE for one scan: a rising event found its transition disabled</p>
               </documentation>
             </variable>
             <variable name="FAULT_COUNT">
@@ -83,7 +83,7 @@
                 <UDINT />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> faults since start</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> faults since start</p>
               </documentation>
             </variable>
             <variable name="OVERFLOW">
@@ -91,11 +91,16 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> latched: a firing was refused, a marking would overflow</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> latched: a firing was refused, a marking would overflow</p>
               </documentation>
             </variable>
           </outputVars>
           <localVars>
+            <variable name="AX1">
+              <type>
+                <derived name="AXIS" />
+              </type>
+            </variable>
             <variable name="DRV1">
               <type>
                 <derived name="DRIVE" />
@@ -103,7 +108,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTAXIS">
-                    <simpleValue value="ADR(AX1)" />
+                    <simpleValue value="REF(AX1)" />
                   </value>
                   <value member="SPEED">
                     <simpleValue value="1500" />
@@ -111,17 +116,12 @@
                 </structValue>
               </initialValue>
             </variable>
-            <variable name="AX1">
-              <type>
-                <derived name="AXIS" />
-              </type>
-            </variable>
             <variable name="start">
               <type>
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of start</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of start</p>
               </documentation>
             </variable>
             <variable name="PN_CAND">
@@ -141,7 +141,7 @@
                 </arrayValue>
               </initialValue>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> candidate flags: evaluate this transition in this scan</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> candidate flags: evaluate this transition in this scan</p>
               </documentation>
             </variable>
             <variable name="PN_ANY_U">
@@ -223,20 +223,15 @@
                 </array>
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> value of each watched input in the previous scan</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> value of each watched input in the previous scan</p>
               </documentation>
             </variable>
-            <variable name="PN_TMR">
+            <variable name="PN_TMR_1">
               <type>
-                <array>
-                  <dimension lower="1" upper="1" />
-                  <baseType>
-                    <derived name="TON" />
-                  </baseType>
-                </array>
+                <derived name="TON" />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> one on-delay timer per timed transition</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> on-delay of cool</p>
               </documentation>
             </variable>
             <variable name="PN_TIMING">
@@ -249,7 +244,7 @@
                 </array>
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> timer running</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> timer running</p>
               </documentation>
             </variable>
             <variable name="PN_FAULT_PENDING">
@@ -264,16 +259,27 @@
             </variable>
           </localVars>
           <documentation>
-            <xhtml xmlns="http://www.w3.org/1999/xhtml">Generated by pn2plc 0.1.0 - do not edit, regenerate from the net.
+            <p xmlns="http://www.w3.org/1999/xhtml">Generated by pn2plc 0.1.0 - do not edit, regenerate from the net.
    Net: cell
    Input: (not from a file)
    Target: plcopen; style: flat; alloc: static
-   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).</xhtml>
+   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
+   Call CELL_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
+   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle.
+   External FB types: not generated; the project must provide them with at least these pins.
+     FUNCTION_BLOCK DRIVE (instances DRV1)
+       VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
+       VAR_INPUT PTAXIS : REF_TO AXIS - pointer to the bound instance (DRV1: AX1)
+       VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
+       VAR_OUTPUT RUNOK : BOOL - completion: fires its transition (finish: rising edge)
+       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB
+     FUNCTION_BLOCK AXIS (instances AX1)
+       (no pins used: declared only)</p>
           </documentation>
         </interface>
         <body>
           <ST>
-            <xhtml xmlns="http://www.w3.org/1999/xhtml">(* 0. FAULT flags are TRUE for one scan only *)
+            <p xmlns="http://www.w3.org/1999/xhtml">(* 0. FAULT flags are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;
     FOR PN_K := 1 TO 2 DO
@@ -375,9 +381,9 @@ IF PN_ANY_T THEN
         IF PN_CAND[3] OR PN_TIMING[1] THEN
             PN_CAND[3] := FALSE;
             PN_TIMING[1] := (M[3] &gt;= 1);
-            PN_TMR[1](IN := PN_TIMING[1], PT := T#50ms);
-            IF PN_TMR[1].Q THEN
-                PN_TMR[1](IN := FALSE, PT := T#50ms);
+            PN_TMR_1(IN := PN_TIMING[1], PT := T#50ms);
+            IF PN_TMR_1.Q THEN
+                PN_TMR_1(IN := FALSE, PT := T#50ms);
                 PN_TIMING[1] := FALSE;
                 IF (M[1] &gt; 2147483646) OR (M[6] &gt; 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
@@ -454,7 +460,7 @@ END_IF;
 (* 5. FB calls: a service FB runs when one of its requests is TRUE or a service is running *)
 IF start OR (DRV1.NSERVICES &gt; 0) THEN
     DRV1(REQ_RUN := start);
-END_IF;</xhtml>
+END_IF;</p>
           </ST>
         </body>
       </pou>

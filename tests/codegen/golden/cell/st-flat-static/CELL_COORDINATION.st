@@ -2,7 +2,18 @@
    Net: cell
    Input: (not from a file)
    Target: st; style: flat; alloc: static
-   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md). *)
+   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
+   Call CELL_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
+   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle.
+   External FB types: not generated; the project must provide them with at least these pins.
+     FUNCTION_BLOCK DRIVE (instances DRV1)
+       VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
+       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance (DRV1: AX1)
+       VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
+       VAR_OUTPUT RUNOK : BOOL - completion: fires its transition (finish: rising edge)
+       VAR_OUTPUT NSERVICES : INT - services running; while > 0 the program keeps calling the FB
+     FUNCTION_BLOCK AXIS (instances AX1)
+       (no pins used: declared only) *)
 PROGRAM CELL_COORDINATION
 VAR_INPUT
     LOW : BOOL;
@@ -17,8 +28,8 @@ VAR_OUTPUT
     OVERFLOW : BOOL; (* latched: a firing was refused, a marking would overflow *)
 END_VAR
 VAR
-    DRV1 : DRIVE := (PTAXIS := ADR(AX1), SPEED := 1500);
     AX1 : AXIS;
+    DRV1 : DRIVE := (PTAXIS := ADR(AX1), SPEED := 1500);
     start : BOOL; (* request of start *)
     PN_CAND : ARRAY[1..5] OF BOOL := [TRUE, FALSE, 3(TRUE)]; (* candidate flags: evaluate this transition in this scan *)
     PN_ANY_U : BOOL := TRUE;
@@ -28,7 +39,7 @@ VAR
     PN_ANY_C : BOOL := TRUE;
     PN_CG_C : ARRAY[1..1] OF BOOL := [TRUE];
     PN_MEM : ARRAY[1..4] OF BOOL; (* value of each watched input in the previous scan *)
-    PN_TMR : ARRAY[1..1] OF TON; (* one on-delay timer per timed transition *)
+    PN_TMR_1 : TON; (* on-delay of cool *)
     PN_TIMING : ARRAY[1..1] OF BOOL; (* timer running *)
     PN_FAULT_PENDING : BOOL;
     PN_K : DINT;
@@ -135,9 +146,9 @@ IF PN_ANY_T THEN
         IF PN_CAND[3] OR PN_TIMING[1] THEN
             PN_CAND[3] := FALSE;
             PN_TIMING[1] := (M[3] >= 1);
-            PN_TMR[1](IN := PN_TIMING[1], PT := T#50ms);
-            IF PN_TMR[1].Q THEN
-                PN_TMR[1](IN := FALSE, PT := T#50ms);
+            PN_TMR_1(IN := PN_TIMING[1], PT := T#50ms);
+            IF PN_TMR_1.Q THEN
+                PN_TMR_1(IN := FALSE, PT := T#50ms);
                 PN_TIMING[1] := FALSE;
                 IF (M[1] > 2147483646) OR (M[6] > 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)

@@ -2,7 +2,18 @@
    Net: cell
    Input: (not from a file)
    Target: st; style: oop; alloc: static
-   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md). *)
+   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
+   Call CELL_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
+   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle.
+   External FB types: not generated; the project must provide them with at least these pins.
+     FUNCTION_BLOCK DRIVE (instances DRV1)
+       VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
+       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance (DRV1: AX1)
+       VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
+       VAR_OUTPUT RUNOK : BOOL - completion: fires its transition (finish: rising edge)
+       VAR_OUTPUT NSERVICES : INT - services running; while > 0 the program keeps calling the FB
+     FUNCTION_BLOCK AXIS (instances AX1)
+       (no pins used: declared only) *)
 (* marking type chosen from the place bounds *)
 TYPE PN_MARKING : DINT;
 END_TYPE

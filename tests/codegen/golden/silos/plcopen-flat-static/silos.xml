@@ -46,7 +46,7 @@
                 </arrayValue>
               </initialValue>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> marking, in the declaration order of the places</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> marking, in the declaration order of the places</p>
               </documentation>
             </variable>
             <variable name="FAULT">
@@ -59,7 +59,7 @@
                 </array>
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> TRUE for one scan: a rising event found its transition disabled</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> TRUE for one scan: a rising event found its transition disabled</p>
               </documentation>
             </variable>
             <variable name="FAULT_COUNT">
@@ -67,7 +67,7 @@
                 <UDINT />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> faults since start</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> faults since start</p>
               </documentation>
             </variable>
             <variable name="OVERFLOW">
@@ -75,7 +75,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> latched: a firing was refused, a marking would overflow</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> latched: a firing was refused, a marking would overflow</p>
               </documentation>
             </variable>
           </outputVars>
@@ -107,7 +107,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S1)" />
+                    <simpleValue value="REF(S1)" />
                   </value>
                 </structValue>
               </initialValue>
@@ -119,7 +119,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S1)" />
+                    <simpleValue value="REF(S1)" />
                   </value>
                 </structValue>
               </initialValue>
@@ -131,7 +131,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S2)" />
+                    <simpleValue value="REF(S2)" />
                   </value>
                 </structValue>
               </initialValue>
@@ -143,7 +143,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S2)" />
+                    <simpleValue value="REF(S2)" />
                   </value>
                 </structValue>
               </initialValue>
@@ -155,7 +155,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S2)" />
+                    <simpleValue value="REF(S2)" />
                   </value>
                   <value member="T_HEAT">
                     <simpleValue value="60.0" />
@@ -170,7 +170,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S3)" />
+                    <simpleValue value="REF(S3)" />
                   </value>
                 </structValue>
               </initialValue>
@@ -182,7 +182,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S3)" />
+                    <simpleValue value="REF(S3)" />
                   </value>
                 </structValue>
               </initialValue>
@@ -194,7 +194,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S3)" />
+                    <simpleValue value="REF(S3)" />
                   </value>
                   <value member="T_MIX">
                     <simpleValue value="T#15s" />
@@ -209,7 +209,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S4)" />
+                    <simpleValue value="REF(S4)" />
                   </value>
                 </structValue>
               </initialValue>
@@ -221,7 +221,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S4)" />
+                    <simpleValue value="REF(S4)" />
                   </value>
                 </structValue>
               </initialValue>
@@ -233,7 +233,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S4)" />
+                    <simpleValue value="REF(S4)" />
                   </value>
                   <value member="T_MIX">
                     <simpleValue value="T#15s" />
@@ -248,7 +248,7 @@
               <initialValue>
                 <structValue>
                   <value member="PTSILO">
-                    <simpleValue value="ADR(S4)" />
+                    <simpleValue value="REF(S4)" />
                   </value>
                   <value member="T_HEAT">
                     <simpleValue value="60.0" />
@@ -261,7 +261,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of REQ_FIL1</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of REQ_FIL1</p>
               </documentation>
             </variable>
             <variable name="REQ_POUR_S1_S4">
@@ -269,7 +269,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of REQ_POUR_S1_S4</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of REQ_POUR_S1_S4</p>
               </documentation>
             </variable>
             <variable name="REQ_HEA4">
@@ -277,7 +277,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of REQ_HEA4</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of REQ_HEA4</p>
               </documentation>
             </variable>
             <variable name="REQ_MIX4">
@@ -285,7 +285,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of REQ_MIX4</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of REQ_MIX4</p>
               </documentation>
             </variable>
             <variable name="REQ_EMP4">
@@ -293,7 +293,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of REQ_EMP4</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of REQ_EMP4</p>
               </documentation>
             </variable>
             <variable name="REQ_FIL2">
@@ -301,7 +301,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of REQ_FIL2</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of REQ_FIL2</p>
               </documentation>
             </variable>
             <variable name="REQ_HEA2">
@@ -309,7 +309,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of REQ_HEA2</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of REQ_HEA2</p>
               </documentation>
             </variable>
             <variable name="REQ_POUR_S2_S3">
@@ -317,7 +317,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of REQ_POUR_S2_S3</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of REQ_POUR_S2_S3</p>
               </documentation>
             </variable>
             <variable name="REQ_MIX3">
@@ -325,7 +325,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of REQ_MIX3</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of REQ_MIX3</p>
               </documentation>
             </variable>
             <variable name="REQ_EMP3">
@@ -333,7 +333,7 @@
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of REQ_EMP3</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> request of REQ_EMP3</p>
               </documentation>
             </variable>
             <variable name="PN_CAND">
@@ -352,7 +352,7 @@
                 </arrayValue>
               </initialValue>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> candidate flags: evaluate this transition in this scan</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> candidate flags: evaluate this transition in this scan</p>
               </documentation>
             </variable>
             <variable name="PN_ANY_U">
@@ -411,7 +411,7 @@
                 </array>
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> value of each watched input in the previous scan</xhtml>
+                <p xmlns="http://www.w3.org/1999/xhtml"> value of each watched input in the previous scan</p>
               </documentation>
             </variable>
             <variable name="PN_FAULT_PENDING">
@@ -426,16 +426,53 @@
             </variable>
           </localVars>
           <documentation>
-            <xhtml xmlns="http://www.w3.org/1999/xhtml">Generated by pn2plc 0.1.0 - do not edit, regenerate from the net.
+            <p xmlns="http://www.w3.org/1999/xhtml">Generated by pn2plc 0.1.0 - do not edit, regenerate from the net.
    Net: silos
    Input: net.yaml sha256 2c6c938090d7e15df3c38c42512856a9c407e3269d39faaff7139b15067ed0aa
    Target: plcopen; style: flat; alloc: static
-   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).</xhtml>
+   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
+   Call SILOS_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
+   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle.
+   External FB types: not generated; the project must provide them with at least these pins.
+     FUNCTION_BLOCK SILO (instances S1)
+       (no pins used: declared only)
+     FUNCTION_BLOCK SILO_WITH_MIXER_AND_HEATER (instances S2, S3, S4)
+       (no pins used: declared only)
+     FUNCTION_BLOCK FILLING (instances FIL1, FIL2, FIL3, FIL4)
+       VAR_INPUT REQ_FILL : BOOL - request: TRUE in the scan its transition fires (REQ_FIL1, REQ_FIL2,
+           REQ_POUR_S2_S3, REQ_POUR_S1_S4)
+       VAR_INPUT PTSILO : REF_TO SILO or REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance; bound
+           to instances of different types: declare it with their common base type (FIL1: S1, FIL2: S2, FIL3: S3,
+           FIL4: S4)
+       VAR_OUTPUT FILLOK : BOOL - completion: fires its transition (END_FIL1: rising edge, END_FIL2: rising edge,
+           END_FIL3: rising edge, END_FIL4: rising edge)
+       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB
+     FUNCTION_BLOCK EMPTYING (instances EMP1, EMP2, EMP3, EMP4)
+       VAR_INPUT REQ_EMPTY : BOOL - request: TRUE in the scan its transition fires (REQ_POUR_S1_S4,
+           REQ_POUR_S2_S3, REQ_EMP3, REQ_EMP4)
+       VAR_INPUT PTSILO : REF_TO SILO or REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance; bound
+           to instances of different types: declare it with their common base type (EMP1: S1, EMP2: S2, EMP3: S3,
+           EMP4: S4)
+       VAR_OUTPUT EMPTYOK : BOOL - completion: fires its transition (END_EMP1: rising edge, END_EMP2: rising
+           edge, END_EMP3: rising edge, END_EMP4: rising edge)
+       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB
+     FUNCTION_BLOCK HEATING (instances HEA2, HEA4)
+       VAR_INPUT REQ_HEAT : BOOL - request: TRUE in the scan its transition fires (REQ_HEA2, REQ_HEA4)
+       VAR_INPUT PTSILO : REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance (HEA2: S2, HEA4: S4)
+       VAR_INPUT T_HEAT : ANY_REAL - parameter, set by the instance's initialiser (HEA2: 60.0, HEA4: 60.0)
+       VAR_OUTPUT HEATOK : BOOL - completion: fires its transition (END_HEA2: rising edge, END_HEA4: rising edge)
+       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB
+     FUNCTION_BLOCK MIXING (instances MIX3, MIX4)
+       VAR_INPUT REQ_MIX : BOOL - request: TRUE in the scan its transition fires (REQ_MIX3, REQ_MIX4)
+       VAR_INPUT PTSILO : REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance (MIX3: S3, MIX4: S4)
+       VAR_INPUT T_MIX : TIME - parameter, set by the instance's initialiser (MIX3: T#15s, MIX4: T#15s)
+       VAR_OUTPUT MIXOK : BOOL - completion: fires its transition (END_MIX3: rising edge, END_MIX4: rising edge)
+       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB</p>
           </documentation>
         </interface>
         <body>
           <ST>
-            <xhtml xmlns="http://www.w3.org/1999/xhtml">(* 0. FAULT flags are TRUE for one scan only *)
+            <p xmlns="http://www.w3.org/1999/xhtml">(* 0. FAULT flags are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;
     FOR PN_K := 1 TO 12 DO
@@ -930,7 +967,7 @@ IF REQ_MIX4 OR (MIX4.NSERVICES &gt; 0) THEN
 END_IF;
 IF REQ_HEA4 OR (HEA4.NSERVICES &gt; 0) THEN
     HEA4(REQ_HEAT := REQ_HEA4);
-END_IF;</xhtml>
+END_IF;</p>
           </ST>
         </body>
       </pou>

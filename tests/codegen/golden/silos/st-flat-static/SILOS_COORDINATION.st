@@ -2,7 +2,9 @@
    Net: silos
    Input: net.yaml sha256 2c6c938090d7e15df3c38c42512856a9c407e3269d39faaff7139b15067ed0aa
    Target: st; style: flat; alloc: static
-   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md). *)
+   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
+   Call SILOS_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
+   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle. *)
 PROGRAM SILOS_COORDINATION
 VAR_INPUT
     POWER : BOOL;

@@ -2,7 +2,9 @@
    Net: silos
    Input: net.yaml sha256 2c6c938090d7e15df3c38c42512856a9c407e3269d39faaff7139b15067ed0aa
    Target: st; style: oop; alloc: dynamic
-   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md). *)
+   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
+   Call SILOS_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
+   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle. *)
 INTERFACE SUSPEND_AND_RESET
 METHOD Suspend : BOOL
 (* TRUE when a running service was suspended by this call. *)

@@ -2,7 +2,9 @@
    Net: silos
    Input: net.yaml sha256 2c6c938090d7e15df3c38c42512856a9c407e3269d39faaff7139b15067ed0aa
    Target: st; style: oop; alloc: static
-   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md). *)
+   Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
+   Call SILOS_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
+   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle. *)
 (* A Petri-net transition: its enabling arcs (preset), its firing arcs (the
    marking change), and a candidate flag that says whether it must be evaluated
    in this scan. Candidate flags are what makes a scan's work proportional to

@@ -78,12 +78,16 @@ class EmittedEngine:
         _check_mapping_fits(net, mapping, artefact)
         transitions = mapping["transitions"]
         self._inputs = {i["original"]: i["name"] for i in mapping["inputs"]}
+        # Inputs the net reads from FB outputs (events, guards, switches) are written into the FBs.
         self._fb_signals = {}
         for t in net.transitions:
-            if t.kind == "uncontrollable":
-                signal = transitions[t.name]["signal"]
-                if signal["origin"] == "fb_output":
-                    self._fb_signals[t.input_signal] = signal["path"]
+            for text, key in ((t.input_signal if t.kind == "uncontrollable" else None, "signal"), (t.guard, "guard")):
+                source = transitions[t.name].get(key)
+                if text and source and source["origin"] == "fb_output":
+                    self._fb_signals[text] = source["path"]
+        for p in net.places:
+            if p.switch and p.switch not in self._inputs:
+                self._fb_signals[p.switch] = mapping["places"][p.name]["switch"]
         places = [mapping["places"][p.name]["marking"] for p in net.places]
         requests = [transitions[t.name]["request"] for t in net.transitions if t.kind == "controllable"]
         faults = [transitions[t.name]["fault"] for t in net.transitions if t.kind == "uncontrollable"]

@@ -23,7 +23,7 @@ WIDTH = 110  # header lines are wrapped to stay readable in an editor
 @dataclass
 class Pin:
     name: str
-    role: str
+    roles: list = field(default_factory=list)  # what the program does with it
     types: list = field(default_factory=list)  # IEC types the program relies on (generic for numbers)
     details: list = field(default_factory=list)  # which instance/transition uses the pin, and how
 
@@ -42,6 +42,10 @@ class Pin:
         common = "; bound to instances of different types: declare it with their common base type" \
             if len(self.types) > 1 else ""
         return f"{kind} {self.name} : {' or '.join(self.types)} - {self.role}{common}{more}"
+
+    @property
+    def role(self) -> str:
+        return "; ".join(self.roles)
 
 
 @dataclass
@@ -71,9 +75,6 @@ def external_interfaces(plan: NetPlan, pointer_type: str = "POINTER TO") -> list
     net = plan.net
     type_of = {inst.name: inst.type for inst in plan.instances}
     fired_by = {name: net.transitions[t].name for t, name in plan.requests.items()}
-    events: dict[tuple, list] = {}
-    for t, s in plan.signal_source.items():
-        events.setdefault(plan.sources[s].expr, []).append(net.transitions[t])
     found: dict[str, FbInterface] = {}
     for inst in plan.instances:
         if not inst.external:
@@ -90,18 +91,40 @@ def external_interfaces(plan: NetPlan, pointer_type: str = "POINTER TO") -> list
             else:
                 _pin(fb.inputs, pin, "parameter, set by the instance's initialiser").add(
                     literal_type(value), f"{inst.name}: {value}")
-        for pin in inst.events:
-            for tr in events.get(f"{inst.name}.{pin}", ()):
-                how = "rising edge" if tr.edge == "rising" else "while TRUE"
-                _pin(fb.outputs, pin, "completion: fires its transition").add("BOOL", f"{tr.name}: {how}")
+        for pin, role, detail in output_uses(plan).get(inst.name, ()):
+            _pin(fb.outputs, pin, role).add("BOOL", detail)
         if inst.call == "event" and inst.requests and inst.has_nservices:
-            _pin(fb.outputs, "NSERVICES", "services running; while > 0 the program keeps calling the FB").add(
+            _pin(fb.outputs, "NSERVICES", "services running: while > 0 the program keeps calling the FB").add(
                 "INT")
     return list(found.values())
 
 
+def output_uses(plan: NetPlan) -> dict[str, list]:
+    """instance -> [(pin, role, detail)] for every FB output the net reads."""
+    net = plan.net
+    uses: dict[str, list] = {}
+
+    def use(source: int, role: str, detail: str) -> None:
+        src = plan.sources[source]
+        if src.origin == "fb_output":
+            inst, pin = src.expr.split(".")
+            uses.setdefault(inst, []).append((pin, role, detail))
+
+    for t, s in plan.signal_source.items():
+        tr = net.transitions[t]
+        use(s, "completion: fires its transition", f"{tr.name}: {'rising edge' if tr.edge == 'rising' else 'while TRUE'}")
+    for t, s in plan.guard_source.items():
+        use(s, "guard: its transition may fire only while TRUE", net.transitions[t].name)
+    for p, s in plan.switch_source.items():
+        use(s, "switch: its monitor place restricts only while TRUE", net.places[p].name)
+    return uses
+
+
 def _pin(pins: dict, name: str, role: str) -> Pin:
-    return pins.setdefault(name, Pin(name, role))
+    pin = pins.setdefault(name, Pin(name))
+    if role not in pin.roles:
+        pin.roles.append(role)
+    return pin
 
 
 def interface_lines(interfaces: list[FbInterface]) -> list[str]:

@@ -5,7 +5,7 @@ pulses, FAULT flags and the fault count."""
 import random
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, given, settings, strategies as st
 
 from tests.codegen.codegen_harness import compare
 from tests.codegen.codegen_nets import hostile_names_net, reference_net
@@ -67,6 +67,17 @@ def test_random_nets_oop(case):
 def test_random_nets_oop_dynamic(case):
     net, rows = case
     assert compare(net, generate(net, target="st", style="oop", alloc="dynamic"), rows) is None
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(nets_with_traces(instances=True), st.sampled_from([("st", "flat"), ("st", "oop"), ("plcopen", "flat")]))
+def test_random_nets_wired_to_external_fbs(case, target_style):
+    """Events, guards and switches read from FB outputs, requests driving one or two
+    FB inputs, pointer and parameter bindings: the program runs against stand-ins
+    built from the interface its header promises, exactly like the net."""
+    net, rows = case
+    target, style = target_style
+    assert compare(net, generate(net, target=target, style=style), rows) is None
 
 
 @pytest.mark.parametrize("target,style", [("codesys", "oop"), ("codesys", "flat"), ("plcopen", "flat")])

@@ -45,7 +45,7 @@ def test_header_states_the_interface_and_how_to_call(target):
     assert "External FB types: not generated; the project must provide them" in text
     assert "FUNCTION_BLOCK DRIVE (instances DRV1)" in text
     assert f"VAR_INPUT PTAXIS : {pointer} AXIS - pointer to the bound instance (DRV1: AX1)" in text
-    assert "VAR_OUTPUT NSERVICES : INT - services running" in text
+    assert "VAR_OUTPUT NSERVICES : INT - services running: while" in text
     assert "once per cycle from exactly one cyclic task" in text
 
 
@@ -86,3 +86,22 @@ def test_nservices_is_promised_only_when_the_program_reads_it():
                                            ("1.0E+20", "ANY_REAL"), ("60.0", "ANY_REAL")])
 def test_literal_types(text, iec_type):
     assert literal_type(text) == iec_type
+
+
+def test_fb_outputs_read_as_guards_and_switches_are_promised_and_run():
+    """Every FB output the net reads (completion, guard, switch) is in the contract,
+    and the stand-ins built from it let the emitted program run like the net."""
+    from pn2plc.equivalence import Options, verify_random
+
+    places = [Place("a", 1), Place("b"), Place("mon", 1, kind="monitor", switch="V.ENGAGED", constraint="c")]
+    transitions = [Transition("open", pre={"a": 1, "mon": 1}, post={"b": 1}, request="V.OPEN", guard="V.READY"),
+                   Transition("opened", kind="uncontrollable", pre={"b": 1}, post={"a": 1, "mon": 1},
+                              event="V.OPENOK")]
+    net = PetriNet("valves", places, transitions, instances={"V": {"type": "VALVE"}})
+    for target in ("st", "plcopen"):
+        project = generate(net, target=target, style="flat")
+        (valve,) = external_interfaces(project.plan)
+        assert {n: p.role.split(":")[0] for n, p in valve.outputs.items()} == {
+            "OPENOK": "completion", "READY": "guard", "ENGAGED": "switch", "NSERVICES": "services running"}
+        result = verify_random(net, Options(target=target, style="flat"), runs=3, scans=60, seed=1)
+        assert result.passed and result.cases == 3 * 60

@@ -39,7 +39,7 @@ class Pin:
 
     def text(self, kind: str) -> str:
         more = f" ({', '.join(self.details)})" if self.details else ""
-        common = "; bound to instances of different types: declare it with their common base type" \
+        common = "; bound to instances of different types: declare it with a base type they all EXTEND" \
             if len(self.types) > 1 else ""
         return f"{kind} {self.name} : {' or '.join(self.types)} - {self.role}{common}{more}"
 
@@ -86,7 +86,8 @@ def external_interfaces(plan: NetPlan, pointer_type: str = "POINTER TO") -> list
         for pin, value in inst.bindings:
             if pin in inst.pointers:
                 target = inst.pointers[pin]
-                _pin(fb.inputs, pin, "pointer to the bound instance").add(
+                how = "assigned by the program every scan" if plan.pointers_in_body else "set by the initialiser"
+                _pin(fb.inputs, pin, f"pointer to the bound instance, {how}").add(
                     f"{pointer_type} {type_of[target]}", f"{inst.name}: {target}")
             else:
                 _pin(fb.inputs, pin, "parameter, set by the instance's initialiser").add(

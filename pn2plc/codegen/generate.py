@@ -89,7 +89,10 @@ def source_digest(net) -> tuple[str | None, str | None]:
 
 
 def pointer_type(target: str) -> tuple[str, str]:
-    """(operator, type) of a pointer binding: CODESYS ADR/POINTER TO, or IEC ed. 3 REF/REF_TO."""
+    """(operator, type) of a pointer binding: CODESYS ADR/POINTER TO, or IEC ed. 3 REF/REF_TO.
+
+    On the plcopen target the program assigns the references (see plan_net):
+    matiec, the compiler behind Beremiz and OpenPLC, has no reference initialisers."""
     return ("REF", "REF_TO") if target == "plcopen" else ("ADR", "POINTER TO")
 
 
@@ -156,7 +159,8 @@ def build_project(net, options: GenerateOptions) -> tuple[iec.Project, NetPlan, 
         from pn2plc.services import codegen_catalog
 
         catalog = {**codegen_catalog(services), **catalog}
-    plan = plan_net(net, bounds=bounds, library=catalog, address_operator=pointer_type(options.target)[0])
+    plan = plan_net(net, bounds=bounds, library=catalog, address_operator=pointer_type(options.target)[0],
+                    pointers_in_body=options.target == "plcopen")
     header = header_text(net, plan, options)
     if options.style == "flat":
         from pn2plc.codegen.flat import FlatStyle

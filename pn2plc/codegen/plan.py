@@ -94,6 +94,7 @@ class NetPlan:
     on_rise: dict  # source index -> [transition index] to mark when it rises
     on_fall: dict  # source index -> [transition index] to mark when it falls
     namer: Namer = None
+    pointers_in_body: bool = False  # pointer bindings are assignments of the program, not initialisers
 
     def groups(self, phase: str) -> list:
         members = self.phases[phase]
@@ -189,11 +190,13 @@ def _literal(value, element: str) -> str:
                       f"such as T#2s or the name of another instance)", element=element)
 
 
-def plan_net(net, bounds=None, library=None, address_operator: str = "ADR") -> NetPlan:
+def plan_net(net, bounds=None, library=None, address_operator: str = "ADR", pointers_in_body: bool = False) -> NetPlan:
     """Decide names, interface and bindings for the coordination program of ``net``.
 
     ``address_operator`` writes a pointer binding: ``ADR`` (CODESYS, ``POINTER TO``)
-    or ``REF`` (IEC 61131-3 ed. 3, ``REF_TO``)."""
+    or ``REF`` (IEC 61131-3 ed. 3, ``REF_TO``). ``pointers_in_body`` leaves pointer
+    bindings out of the instance initialisers: the program assigns them (for
+    compilers without reference initialisers)."""
     library = library or {}
     instances_spec = dict(net.instances or {})
     namer = Namer(PROGRAM_RESERVED + timer_names(net) + LIBRARY_NAMES)
@@ -312,7 +315,8 @@ def plan_net(net, bounds=None, library=None, address_operator: str = "ADR") -> N
             if not is_valid_identifier(pin):
                 raise Pn2plcError(f"parameter '{key}' does not give a valid FB input name", element=element)
             bindings.append((pin, text))
-        initial = "(" + ", ".join(f"{p} := {v}" for p, v in bindings) + ")" if bindings else None
+        in_initialiser = [(p, v) for p, v in bindings if not (pointers_in_body and p in pointers)]
+        initial = "(" + ", ".join(f"{p} := {v}" for p, v in in_initialiser) + ")" if in_initialiser else None
         outputs = (lib or {}).get("outputs")
         instances.append(InstancePlan(
             name=inst_names[original], original=original, type=fb_type, initial=initial, bindings=bindings,
@@ -364,7 +368,7 @@ def plan_net(net, bounds=None, library=None, address_operator: str = "ADR") -> N
         request_is_output=request_is_output, request_pins=request_pins, fault_index=fault_index,
         instances=instances, marking_type=mtype, marking_limit=limit, overflow_guard=guard, phases=phases,
         group_of=group_of, consumers=consumers, timer_index=timer_index, on_rise=on_rise, on_fall=on_fall,
-        namer=namer)
+        namer=namer, pointers_in_body=pointers_in_body)
 
 
 def is_switched(net, p: int) -> bool:

@@ -6,7 +6,7 @@ from __future__ import annotations
 from pn2plc.codegen import iec
 from pn2plc.codegen.names import comment_text
 from pn2plc.codegen.plan import NetPlan
-from pn2plc.codegen.scan import Lines, write_scan
+from pn2plc.codegen.scan import Lines, write_pointer_bindings, write_scan
 
 BOOL = iec.Elementary("BOOL")
 
@@ -66,6 +66,7 @@ def build_program(plan: NetPlan, style, header: str) -> tuple[iec.Pou, dict]:
     net = plan.net
     mapping = _mapping_skeleton(plan, style)
     out = Lines()
+    write_pointer_bindings(plan, declaration_order(plan.instances), out)
     style.preamble(plan, out)
     write_scan(plan, style, out, mapping)
     body = out.text()

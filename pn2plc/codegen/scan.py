@@ -222,6 +222,19 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
         out("END_IF;")
 
 
+def write_pointer_bindings(plan: NetPlan, instances, out: Lines) -> None:
+    """Pointer bindings as assignments at the top of every scan (when they are not
+    initialisers): the same value each time, so a restart or online change cannot lose it."""
+    lines = [f"{inst.name}.{pin} := {value};" for inst in instances for pin, value in inst.bindings
+             if pin in inst.pointers]
+    if not plan.pointers_in_body or not lines:
+        return
+    out.comment("pointer bindings of the FB instances (assigned here: portable compilers lack "
+                "reference initialisers)")
+    for line in lines:
+        out(line)
+
+
 def flag_declarations(plan: NetPlan) -> list:
     """(name, size, initial) of the candidate machinery shared by both styles."""
     out = []
@@ -264,4 +277,4 @@ def mark_statements(plan: NetPlan, targets, flag) -> list:
     return lines
 
 
-__all__ = ["Lines", "write_scan", "flag_declarations", "run_length", "mark_statements", "PHASE_NAMES"]
+__all__ = ["Lines", "write_scan", "write_pointer_bindings", "flag_declarations", "run_length", "mark_statements", "PHASE_NAMES"]

@@ -33,19 +33,22 @@ def test_plcopen_target_uses_ed3_references():
     project, fbs = _interfaces("plcopen")
     assert fbs["DRIVE"].inputs["PTAXIS"].types == ["REF_TO AXIS"]
     xml = next(iter(project.files.values())).decode("utf-8")
-    assert 'value="REF(AX1)"' in xml and "ADR(" not in xml
+    assert "DRV1.PTAXIS := REF(AX1);" in xml and "ADR(" not in xml
+    assert 'member="PTAXIS"' not in xml and 'member="SPEED"' in xml  # constants stay initialisers
     assert "PTAXIS : REF_TO AXIS;" in external_stubs(project.plan, "REF_TO")["external_DRIVE.st"].decode()
 
 
 @pytest.mark.parametrize("target", ["codesys", "plcopen", "st"])
 def test_header_states_the_interface_and_how_to_call(target):
     project = generate(reference_net(), target=target, style="flat")
-    text = b"".join(project.files.values()).decode("utf-8")
+    text = " ".join(b"".join(project.files.values()).decode("utf-8").split())  # header lines are wrapped
     pointer = "REF_TO" if target == "plcopen" else "POINTER TO"
     assert "External FB types: not generated; the project must provide them" in text
     assert "FUNCTION_BLOCK DRIVE (instances DRV1)" in text
-    assert f"VAR_INPUT PTAXIS : {pointer} AXIS - pointer to the bound instance (DRV1: AX1)" in text
-    assert "VAR_OUTPUT NSERVICES : INT - services running: while" in text
+    how = "assigned by the program every scan" if target == "plcopen" else "set by the initialiser"
+    assert f"VAR_INPUT PTAXIS : {pointer} AXIS - pointer to the bound instance, {how} (DRV1: AX1)" in text
+    assert "VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0" in text or \
+        "VAR_OUTPUT NSERVICES : INT - services running: while > 0" in text
     assert "once per cycle from exactly one cyclic task" in text
 
 
@@ -68,7 +71,7 @@ def test_instances_of_different_types_on_one_pin_are_called_out():
     (filling,) = [fb for fb in external_interfaces(project.plan) if fb.type == "FILLER"]
     pin = filling.inputs["PTSILO"]
     assert pin.types == ["POINTER TO TANK", "POINTER TO BIG_TANK"]
-    assert "declare it with their common base type" in pin.text("VAR_INPUT")
+    assert "declare it with a base type they all EXTEND" in pin.text("VAR_INPUT")
     assert all(len(line) <= 110 for line in interface_lines([filling]))
 
 

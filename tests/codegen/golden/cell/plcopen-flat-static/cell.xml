@@ -107,9 +107,6 @@
               </type>
               <initialValue>
                 <structValue>
-                  <value member="PTAXIS">
-                    <simpleValue value="REF(AX1)" />
-                  </value>
                   <value member="SPEED">
                     <simpleValue value="1500" />
                   </value>
@@ -269,17 +266,20 @@
    External FB types: not generated; the project must provide them with at least these pins.
      FUNCTION_BLOCK DRIVE (instances DRV1)
        VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
-       VAR_INPUT PTAXIS : REF_TO AXIS - pointer to the bound instance (DRV1: AX1)
+       VAR_INPUT PTAXIS : REF_TO AXIS - pointer to the bound instance, assigned by the program every scan (DRV1:
+           AX1)
        VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
        VAR_OUTPUT RUNOK : BOOL - completion: fires its transition (finish: rising edge)
-       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB
+       VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0 the program keeps calling the FB
      FUNCTION_BLOCK AXIS (instances AX1)
        (no pins used: declared only)</p>
           </documentation>
         </interface>
         <body>
           <ST>
-            <p xmlns="http://www.w3.org/1999/xhtml">(* 0. FAULT flags are TRUE for one scan only *)
+            <p xmlns="http://www.w3.org/1999/xhtml">(* pointer bindings of the FB instances (assigned here: portable compilers lack reference initialisers) *)
+DRV1.PTAXIS := REF(AX1);
+(* 0. FAULT flags are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;
     FOR PN_K := 1 TO 2 DO

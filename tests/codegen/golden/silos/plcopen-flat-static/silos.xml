@@ -104,49 +104,21 @@
               <type>
                 <derived name="FILLING" />
               </type>
-              <initialValue>
-                <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S1)" />
-                  </value>
-                </structValue>
-              </initialValue>
             </variable>
             <variable name="EMP1">
               <type>
                 <derived name="EMPTYING" />
               </type>
-              <initialValue>
-                <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S1)" />
-                  </value>
-                </structValue>
-              </initialValue>
             </variable>
             <variable name="FIL2">
               <type>
                 <derived name="FILLING" />
               </type>
-              <initialValue>
-                <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S2)" />
-                  </value>
-                </structValue>
-              </initialValue>
             </variable>
             <variable name="EMP2">
               <type>
                 <derived name="EMPTYING" />
               </type>
-              <initialValue>
-                <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S2)" />
-                  </value>
-                </structValue>
-              </initialValue>
             </variable>
             <variable name="HEA2">
               <type>
@@ -154,9 +126,6 @@
               </type>
               <initialValue>
                 <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S2)" />
-                  </value>
                   <value member="T_HEAT">
                     <simpleValue value="60.0" />
                   </value>
@@ -167,25 +136,11 @@
               <type>
                 <derived name="FILLING" />
               </type>
-              <initialValue>
-                <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S3)" />
-                  </value>
-                </structValue>
-              </initialValue>
             </variable>
             <variable name="EMP3">
               <type>
                 <derived name="EMPTYING" />
               </type>
-              <initialValue>
-                <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S3)" />
-                  </value>
-                </structValue>
-              </initialValue>
             </variable>
             <variable name="MIX3">
               <type>
@@ -193,9 +148,6 @@
               </type>
               <initialValue>
                 <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S3)" />
-                  </value>
                   <value member="T_MIX">
                     <simpleValue value="T#15s" />
                   </value>
@@ -206,25 +158,11 @@
               <type>
                 <derived name="FILLING" />
               </type>
-              <initialValue>
-                <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S4)" />
-                  </value>
-                </structValue>
-              </initialValue>
             </variable>
             <variable name="EMP4">
               <type>
                 <derived name="EMPTYING" />
               </type>
-              <initialValue>
-                <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S4)" />
-                  </value>
-                </structValue>
-              </initialValue>
             </variable>
             <variable name="MIX4">
               <type>
@@ -232,9 +170,6 @@
               </type>
               <initialValue>
                 <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S4)" />
-                  </value>
                   <value member="T_MIX">
                     <simpleValue value="T#15s" />
                   </value>
@@ -247,9 +182,6 @@
               </type>
               <initialValue>
                 <structValue>
-                  <value member="PTSILO">
-                    <simpleValue value="REF(S4)" />
-                  </value>
                   <value member="T_HEAT">
                     <simpleValue value="60.0" />
                   </value>
@@ -441,38 +373,53 @@
      FUNCTION_BLOCK FILLING (instances FIL1, FIL2, FIL3, FIL4)
        VAR_INPUT REQ_FILL : BOOL - request: TRUE in the scan its transition fires (REQ_FIL1, REQ_FIL2,
            REQ_POUR_S2_S3, REQ_POUR_S1_S4)
-       VAR_INPUT PTSILO : REF_TO SILO or REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance; bound
-           to instances of different types: declare it with their common base type (FIL1: S1, FIL2: S2, FIL3: S3,
-           FIL4: S4)
+       VAR_INPUT PTSILO : REF_TO SILO or REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance,
+           assigned by the program every scan; bound to instances of different types: declare it with a base type
+           they all EXTEND (FIL1: S1, FIL2: S2, FIL3: S3, FIL4: S4)
        VAR_OUTPUT FILLOK : BOOL - completion: fires its transition (END_FIL1: rising edge, END_FIL2: rising edge,
            END_FIL3: rising edge, END_FIL4: rising edge)
-       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB
+       VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0 the program keeps calling the FB
      FUNCTION_BLOCK EMPTYING (instances EMP1, EMP2, EMP3, EMP4)
        VAR_INPUT REQ_EMPTY : BOOL - request: TRUE in the scan its transition fires (REQ_POUR_S1_S4,
            REQ_POUR_S2_S3, REQ_EMP3, REQ_EMP4)
-       VAR_INPUT PTSILO : REF_TO SILO or REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance; bound
-           to instances of different types: declare it with their common base type (EMP1: S1, EMP2: S2, EMP3: S3,
-           EMP4: S4)
+       VAR_INPUT PTSILO : REF_TO SILO or REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance,
+           assigned by the program every scan; bound to instances of different types: declare it with a base type
+           they all EXTEND (EMP1: S1, EMP2: S2, EMP3: S3, EMP4: S4)
        VAR_OUTPUT EMPTYOK : BOOL - completion: fires its transition (END_EMP1: rising edge, END_EMP2: rising
            edge, END_EMP3: rising edge, END_EMP4: rising edge)
-       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB
+       VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0 the program keeps calling the FB
      FUNCTION_BLOCK HEATING (instances HEA2, HEA4)
        VAR_INPUT REQ_HEAT : BOOL - request: TRUE in the scan its transition fires (REQ_HEA2, REQ_HEA4)
-       VAR_INPUT PTSILO : REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance (HEA2: S2, HEA4: S4)
+       VAR_INPUT PTSILO : REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance, assigned by the
+           program every scan (HEA2: S2, HEA4: S4)
        VAR_INPUT T_HEAT : ANY_REAL - parameter, set by the instance's initialiser (HEA2: 60.0, HEA4: 60.0)
        VAR_OUTPUT HEATOK : BOOL - completion: fires its transition (END_HEA2: rising edge, END_HEA4: rising edge)
-       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB
+       VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0 the program keeps calling the FB
      FUNCTION_BLOCK MIXING (instances MIX3, MIX4)
        VAR_INPUT REQ_MIX : BOOL - request: TRUE in the scan its transition fires (REQ_MIX3, REQ_MIX4)
-       VAR_INPUT PTSILO : REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance (MIX3: S3, MIX4: S4)
+       VAR_INPUT PTSILO : REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance, assigned by the
+           program every scan (MIX3: S3, MIX4: S4)
        VAR_INPUT T_MIX : TIME - parameter, set by the instance's initialiser (MIX3: T#15s, MIX4: T#15s)
        VAR_OUTPUT MIXOK : BOOL - completion: fires its transition (END_MIX3: rising edge, END_MIX4: rising edge)
-       VAR_OUTPUT NSERVICES : INT - services running; while &gt; 0 the program keeps calling the FB</p>
+       VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0 the program keeps calling the FB</p>
           </documentation>
         </interface>
         <body>
           <ST>
-            <p xmlns="http://www.w3.org/1999/xhtml">(* 0. FAULT flags are TRUE for one scan only *)
+            <p xmlns="http://www.w3.org/1999/xhtml">(* pointer bindings of the FB instances (assigned here: portable compilers lack reference initialisers) *)
+FIL1.PTSILO := REF(S1);
+EMP1.PTSILO := REF(S1);
+FIL2.PTSILO := REF(S2);
+EMP2.PTSILO := REF(S2);
+HEA2.PTSILO := REF(S2);
+FIL3.PTSILO := REF(S3);
+EMP3.PTSILO := REF(S3);
+MIX3.PTSILO := REF(S3);
+FIL4.PTSILO := REF(S4);
+EMP4.PTSILO := REF(S4);
+MIX4.PTSILO := REF(S4);
+HEA4.PTSILO := REF(S4);
+(* 0. FAULT flags are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;
     FOR PN_K := 1 TO 12 DO

@@ -70,7 +70,7 @@ def nets(draw, max_places: int = 6, max_transitions: int = 7, monitors: bool = T
             if draw(st.booleans()):
                 spec["SPEED"] = draw(st.integers(-5, 1500))
             specs[name] = spec
-    return PetriNet("random", places, transitions, instances=specs or None)
+    return PetriNet("random", places, transitions, instances=specs)
 
 
 @st.composite

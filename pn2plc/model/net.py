@@ -96,6 +96,8 @@ class PetriNet:
         object.__setattr__(self, "places", tuple(self.places))
         object.__setattr__(self, "transitions", tuple(self.transitions))
         object.__setattr__(self, "constraints", tuple(self.constraints))
+        if self.instances is None:
+            object.__setattr__(self, "instances", {})
         validate(self)
 
     # --- equality: the model, not the file it came from ---------------------------

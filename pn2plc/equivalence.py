@@ -50,7 +50,6 @@ class EmittedEngine:
         hand edits); ``extra_files``: ST sources of FB types that replace the interface-only
         stubs of external types."""
         from pn2plc.codegen import generate
-        from pn2plc.codegen.generate import pointer_type
         from pn2plc.st import Runtime, load_project
 
         self.net = net
@@ -61,7 +60,7 @@ class EmittedEngine:
         else:
             mapping, emitted = read_artefact(artefact)
         provided = {name.rsplit(".", 1)[0].upper() for name in (extra_files or {})}
-        stubs = external_stubs(self.project.plan, pointer_type(self.project.target)[1])
+        stubs = external_stubs(self.project.plan)
         emitted.update({name: text for name, text in stubs.items()
                         if name[len("external_"):].rsplit(".", 1)[0].upper() not in provided})
         emitted.update(extra_files or {})
@@ -163,14 +162,17 @@ def read_artefact(folder) -> tuple[dict, dict[str, bytes]]:
 
 # --- external FB types ------------------------------------------------------------
 
-def external_stubs(plan, pointer_type: str = "POINTER TO") -> dict[str, bytes]:
+def external_stubs(plan) -> dict[str, bytes]:
     """One interface-only FUNCTION_BLOCK per external FB type of the plan: the
     pins the program's header promises, each with one concrete type."""
-    from pn2plc.codegen.fb_interface import external_interfaces
+    from pn2plc.codegen.fb_interface import external_interfaces, stand_in_bases
 
+    interfaces = external_interfaces(plan)
+    bases = stand_in_bases(interfaces)
     files = {}
-    for fb in sorted(external_interfaces(plan, pointer_type), key=lambda fb: fb.type):
-        lines = [STUB_HEADER + f"FUNCTION_BLOCK {fb.type}"]
+    for fb in sorted(interfaces, key=lambda fb: fb.type):
+        base = bases.get(fb.type.upper())
+        lines = [STUB_HEADER + f"FUNCTION_BLOCK {fb.type}" + (f" EXTENDS {base}" if base else "")]
         for section, pins in (("VAR_INPUT", fb.inputs), ("VAR_OUTPUT", fb.outputs)):
             if pins:
                 lines.append(section)

@@ -14,46 +14,47 @@ import textwrap
 from dataclasses import dataclass, field
 
 from pn2plc.codegen.plan import NetPlan
+from pn2plc.errors import Pn2plcError
 
 # Generic types name what a literal initialiser accepts; stand-ins need one concrete type.
 CONCRETE = {"ANY_INT": "DINT", "ANY_REAL": "LREAL"}
+DINT_MAX = 2 ** 31 - 1
 WIDTH = 110  # header lines are wrapped to stay readable in an editor
 
 
 @dataclass
 class Pin:
-    name: str
+    name: str  # as first written
+    kind: str  # request | pointer | parameter | output
     roles: list = field(default_factory=list)  # what the program does with it
     types: list = field(default_factory=list)  # IEC types the program relies on (generic for numbers)
     details: list = field(default_factory=list)  # which instance/transition uses the pin, and how
-
-    @property
-    def concrete_type(self) -> str:
-        return CONCRETE.get(self.types[0], self.types[0])
-
-    def add(self, iec_type: str, detail: str | None = None) -> None:
-        if iec_type not in self.types:
-            self.types.append(iec_type)
-        if detail and detail not in self.details:
-            self.details.append(detail)
-
-    def text(self, kind: str) -> str:
-        more = f" ({', '.join(self.details)})" if self.details else ""
-        common = "; bound to instances of different types: declare it with a base type they all EXTEND" \
-            if len(self.types) > 1 else ""
-        return f"{kind} {self.name} : {' or '.join(self.types)} - {self.role}{common}{more}"
+    pointees: list = field(default_factory=list)  # pointer pins: the FB types of the bound instances
+    wide: bool = False  # an integer parameter beyond DINT
 
     @property
     def role(self) -> str:
         return "; ".join(self.roles)
+
+    @property
+    def concrete_type(self) -> str:
+        if self.types[0] == "ANY_INT" and self.wide:
+            return "LINT"
+        return CONCRETE.get(self.types[0], self.types[0])
+
+    def text(self, kind: str) -> str:
+        more = f" ({', '.join(self.details)})" if self.details else ""
+        common = "; bound to instances of different types: declare it with a base type they all EXTEND" \
+            if len(self.pointees) > 1 else ""
+        return f"{kind} {self.name} : {' or '.join(self.types)} - {self.role}{common}{more}"
 
 
 @dataclass
 class FbInterface:
     type: str
     instances: list = field(default_factory=list)  # IEC names of the instances of this type
-    inputs: dict = field(default_factory=dict)  # pin -> Pin
-    outputs: dict = field(default_factory=dict)  # pin -> Pin
+    inputs: dict = field(default_factory=dict)  # PIN (upper case) -> Pin
+    outputs: dict = field(default_factory=dict)  # PIN (upper case) -> Pin
 
 
 def literal_type(text: str) -> str:
@@ -67,36 +68,45 @@ def literal_type(text: str) -> str:
     return "ANY_REAL"
 
 
-def external_interfaces(plan: NetPlan, pointer_type: str = "POINTER TO") -> list[FbInterface]:
+def external_interfaces(plan: NetPlan) -> list[FbInterface]:
     """One FbInterface per external FB type, in the order of first declaration.
 
-    ``pointer_type`` is how a pointer binding is typed: ``POINTER TO`` (CODESYS)
-    or ``REF_TO`` (IEC 61131-3 ed. 3, the plcopen target)."""
+    Instances of one type that use a pin in incompatible ways are a located error."""
     net = plan.net
     type_of = {inst.name: inst.type for inst in plan.instances}
     fired_by = {name: net.transitions[t].name for t, name in plan.requests.items()}
+    read = output_uses(plan)
+    how = "assigned by the program every scan" if plan.pointers_in_body else "set by the initialiser"
     found: dict[str, FbInterface] = {}
     for inst in plan.instances:
         if not inst.external:
             continue
         fb = found.setdefault(inst.type.upper(), FbInterface(inst.type))
         fb.instances.append(inst.name)
+        element = f"instance '{inst.original}'"
         for pin, request in inst.requests:
-            _pin(fb.inputs, pin, "request: TRUE in the scan its transition fires").add("BOOL", fired_by[request])
+            _use(fb.inputs, pin, "request", "request: TRUE in the scan its transition fires", "BOOL",
+                 fired_by[request], element)
         for pin, value in inst.bindings:
             if pin in inst.pointers:
                 target = inst.pointers[pin]
-                how = "assigned by the program every scan" if plan.pointers_in_body else "set by the initialiser"
-                _pin(fb.inputs, pin, f"pointer to the bound instance, {how}").add(
-                    f"{pointer_type} {type_of[target]}", f"{inst.name}: {target}")
+                used = _use(fb.inputs, pin, "pointer", f"pointer to the bound instance, {how}",
+                            f"{plan.pointer_type} {type_of[target]}", f"{inst.name}: {target}", element)
+                if type_of[target] not in used.pointees:
+                    used.pointees.append(type_of[target])
             else:
-                _pin(fb.inputs, pin, "parameter, set by the instance's initialiser").add(
-                    literal_type(value), f"{inst.name}: {value}")
-        for pin, role, detail in output_uses(plan).get(inst.name, ()):
-            _pin(fb.outputs, pin, role).add("BOOL", detail)
+                used = _use(fb.inputs, pin, "parameter", "parameter, set by the instance's initialiser",
+                            literal_type(value), f"{inst.name}: {value}", element)
+                used.wide = used.wide or (literal_type(value) == "ANY_INT" and abs(int(value)) > DINT_MAX)
+        for pin, role, detail in read.get(inst.name, ()):
+            _use(fb.outputs, pin, "output", role, "BOOL", detail, element)
         if inst.call == "event" and inst.requests and inst.has_nservices:
-            _pin(fb.outputs, "NSERVICES", "services running: while > 0 the program keeps calling the FB").add(
-                "INT")
+            _use(fb.outputs, "NSERVICES", "output", "services running: while > 0 the program keeps calling the FB",
+                 "INT", None, element)
+        clash = set(fb.inputs) & set(fb.outputs)
+        if clash:
+            raise Pn2plcError(f"FB type {fb.type}: '{fb.inputs[min(clash)].name}' is an input of one instance and "
+                              f"an output the net reads of another", element=element)
     return list(found.values())
 
 
@@ -121,10 +131,25 @@ def output_uses(plan: NetPlan) -> dict[str, list]:
     return uses
 
 
-def _pin(pins: dict, name: str, role: str) -> Pin:
-    pin = pins.setdefault(name, Pin(name))
+def _use(pins: dict, name: str, kind: str, role: str, iec_type: str, detail: str | None, element: str) -> Pin:
+    """Record one use of a pin by one instance; uses by instances of one type must agree."""
+    pin = pins.setdefault(name.upper(), Pin(name, kind))
+    if pin.kind != kind:
+        raise Pn2plcError(f"'{name}' is a {kind} here but a {pin.kind} of another instance of the same FB type",
+                          element=element)
     if role not in pin.roles:
         pin.roles.append(role)
+    if detail and detail not in pin.details:
+        pin.details.append(detail)
+    if iec_type not in pin.types:
+        numbers = {"ANY_INT", "ANY_REAL"}
+        if kind == "pointer" or not pin.types:
+            pin.types.append(iec_type)
+        elif {iec_type, pin.types[0]} <= numbers:
+            pin.types = ["ANY_REAL"]  # an integer literal initialises a REAL too
+        else:
+            raise Pn2plcError(f"'{name}' is given a {iec_type} here but a {pin.types[0]} by another instance of "
+                              f"the same FB type", element=element)
     return pin
 
 
@@ -144,4 +169,28 @@ def interface_lines(interfaces: list[FbInterface]) -> list[str]:
     return lines
 
 
-__all__ = ["Pin", "FbInterface", "external_interfaces", "interface_lines", "literal_type"]
+def stand_in_bases(interfaces: list[FbInterface]) -> dict[str, str]:
+    """FB type -> base type for stand-ins, so that a pointer pin bound to instances of
+    several types accepts them all (the header asks the real types for the same)."""
+    external = {fb.type.upper() for fb in interfaces}
+    bases: dict[str, str] = {}
+    for fb in interfaces:
+        for pin in fb.inputs.values():
+            if len(pin.pointees) < 2:
+                continue
+            first, *others = pin.pointees
+            for other in others:
+                if other.upper() in external and other.upper() not in bases and not _derives(first, other, bases):
+                    bases[other.upper()] = first
+    return bases
+
+
+def _derives(name: str, base: str, bases: dict) -> bool:
+    while name is not None:
+        if name.upper() == base.upper():
+            return True
+        name = bases.get(name.upper())
+    return False
+
+
+__all__ = ["Pin", "FbInterface", "external_interfaces", "interface_lines", "literal_type", "stand_in_bases"]

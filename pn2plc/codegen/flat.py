@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from pn2plc.codegen import iec
 from pn2plc.codegen.names import comment_text
-from pn2plc.codegen.plan import NetPlan, is_switched
+from pn2plc.codegen.plan import NetPlan, is_switched, timer_name
 from pn2plc.codegen.scan import flag_declarations, mark_statements, run_length
 
 BOOL = iec.Elementary("BOOL")
@@ -99,7 +99,7 @@ class FlatStyle:
     def timer(self, plan: NetPlan, k: int) -> str:
         # One TON per timed transition, not an array of them: IEC 61131-3 ed. 2
         # compilers (matiec, for one) have no arrays of FB instances.
-        return f"PN_TMR_{k}"
+        return timer_name(k)
 
     def timer_variables(self, plan: NetPlan) -> list:
         return [iec.Variable(self.timer(plan, k), iec.Derived("TON"), None,

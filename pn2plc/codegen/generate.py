@@ -19,7 +19,7 @@ input -> same bytes)::
                         controllable:   request (variable), request_is_output, drives [INST.PIN],
                                         guard? {origin: input|fb_output, path}
                         uncontrollable: edge, fault (FAULT[k]), signal {origin, path}
-                        timed:          delay_ms, timer (PN_TMR[k])}}
+                        timed:          delay_ms, timer (PN_TMR_k flat, PN_TMR[k] oop)}}
     instances  {name: {name: IEC name, type, external, call: event|always|never, line}}
 
 A harness drives ``inputs`` by name, overwrites ``signal.path`` of FB-driven
@@ -88,14 +88,6 @@ def source_digest(net) -> tuple[str | None, str | None]:
     return path.name, digest
 
 
-def pointer_type(target: str) -> tuple[str, str]:
-    """(operator, type) of a pointer binding: CODESYS ADR/POINTER TO, or IEC ed. 3 REF/REF_TO.
-
-    On the plcopen target the program assigns the references (see plan_net):
-    matiec, the compiler behind Beremiz and OpenPLC, has no reference initialisers."""
-    return ("REF", "REF_TO") if target == "plcopen" else ("ADR", "POINTER TO")
-
-
 def header_text(net, plan: NetPlan, options: GenerateOptions) -> str:
     from pn2plc import __version__
     from pn2plc.codegen.fb_interface import external_interfaces, interface_lines
@@ -108,8 +100,8 @@ def header_text(net, plan: NetPlan, options: GenerateOptions) -> str:
              "Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, "
              "FB calls (SEMANTICS.md).",
              f"Call {plan.program} once per cycle from exactly one cyclic task, and from nowhere else:",
-             "every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle."]
-    lines += interface_lines(external_interfaces(plan, pointer_type(options.target)[1]))
+             "every call is one scan. Timed transitions run on TON: a delay is accurate to one task cycle."]
+    lines += interface_lines(external_interfaces(plan))
     return "\n   ".join(comment_text(line) for line in lines)
 
 
@@ -159,8 +151,7 @@ def build_project(net, options: GenerateOptions) -> tuple[iec.Project, NetPlan, 
         from pn2plc.services import codegen_catalog
 
         catalog = {**codegen_catalog(services), **catalog}
-    plan = plan_net(net, bounds=bounds, library=catalog, address_operator=pointer_type(options.target)[0],
-                    pointers_in_body=options.target == "plcopen")
+    plan = plan_net(net, bounds=bounds, library=catalog, references=options.target == "plcopen")
     header = header_text(net, plan, options)
     if options.style == "flat":
         from pn2plc.codegen.flat import FlatStyle

@@ -36,9 +36,13 @@ PROGRAM_INTERNAL = ("PN_K", "PN_CAND", "PN_MEM", "PN_TMR", "PN_TIMING", "PN_FAUL
 PROGRAM_RESERVED = PROGRAM_INTERFACE + PROGRAM_INTERNAL
 
 
+def timer_name(k: int) -> str:
+    """The flat style's timer of the k-th timed transition (1-based): one TON each."""
+    return f"PN_TMR_{k}"
+
+
 def timer_names(net) -> tuple:
-    """The flat style's timers, one TON per timed transition: PN_TMR_1, PN_TMR_2, ..."""
-    return tuple(f"PN_TMR_{k}" for k in range(1, len(net.indices_of_kind(TIMED)) + 1))
+    return tuple(timer_name(k) for k in range(1, len(net.indices_of_kind(TIMED)) + 1))
 # Names of the shipped library (POU and type names live in the project scope).
 LIBRARY_NAMES = ("PN_PLACE", "PN_TRANSITION", "PN_ARC", "PN_LINK", "PN_MARKING")
 
@@ -95,6 +99,7 @@ class NetPlan:
     on_fall: dict  # source index -> [transition index] to mark when it falls
     namer: Namer = None
     pointers_in_body: bool = False  # pointer bindings are assignments of the program, not initialisers
+    pointer_type: str = "POINTER TO"  # how a pointer pin is typed: POINTER TO (CODESYS) or REF_TO (ed. 3)
 
     def groups(self, phase: str) -> list:
         members = self.phases[phase]
@@ -159,7 +164,7 @@ def marking_type_for(net, bounds) -> tuple[str, int, bool]:
     return "DINT", DINT_MAX, True
 
 
-LINT_MAX = 2 ** 63 - 1
+LINT_MIN, LINT_MAX = -2 ** 63, 2 ** 63 - 1
 
 
 def _literal(value, element: str) -> str:
@@ -167,7 +172,7 @@ def _literal(value, element: str) -> str:
     if isinstance(value, bool):
         return "TRUE" if value else "FALSE"
     if isinstance(value, int):
-        if abs(value) > LINT_MAX:
+        if not LINT_MIN <= value <= LINT_MAX:
             raise Pn2plcError(f"parameter {value} does not fit a LINT", element=element)
         return str(value)
     if isinstance(value, float):
@@ -190,13 +195,33 @@ def _literal(value, element: str) -> str:
                       f"such as T#2s or the name of another instance)", element=element)
 
 
-def plan_net(net, bounds=None, library=None, address_operator: str = "ADR", pointers_in_body: bool = False) -> NetPlan:
+def _check_pin_uses(instance: str, call: str, bindings, requests, read: set) -> None:
+    """One pin, one job: a parameter, a request input or an output the net reads."""
+    element = f"instance '{instance}'"
+    driven = {pin.upper() for pin, _request in requests}
+    if requests and call == "never":
+        raise Pn2plcError(f"call: never, but the net drives its input(s) {', '.join(sorted(driven))}: the FB "
+                          f"would never see a request (use call: event or always)", element=element)
+    for pin, _value in bindings:
+        if pin.upper() in driven:
+            raise Pn2plcError(f"'{pin}' is both a parameter and a request input", element=element)
+        if pin.upper() in read:
+            raise Pn2plcError(f"'{pin}' is both a parameter (an input) and an output the net reads",
+                              element=element)
+    both = driven & read
+    if both:
+        raise Pn2plcError(f"'{sorted(both)[0]}' is both a request input and an output the net reads",
+                          element=element)
+
+
+def plan_net(net, bounds=None, library=None, references: bool = False) -> NetPlan:
     """Decide names, interface and bindings for the coordination program of ``net``.
 
-    ``address_operator`` writes a pointer binding: ``ADR`` (CODESYS, ``POINTER TO``)
-    or ``REF`` (IEC 61131-3 ed. 3, ``REF_TO``). ``pointers_in_body`` leaves pointer
-    bindings out of the instance initialisers: the program assigns them (for
-    compilers without reference initialisers)."""
+    Pointer bindings are CODESYS pointers (``ADR``, ``POINTER TO``) in the instance
+    initialisers, or with ``references`` IEC 61131-3 ed. 3 references (``REF``,
+    ``REF_TO``) that the program assigns every scan: matiec, the compiler of
+    Beremiz and OpenPLC, has no reference initialisers."""
+    address_operator = "REF" if references else "ADR"
     library = library or {}
     instances_spec = dict(net.instances or {})
     namer = Namer(PROGRAM_RESERVED + timer_names(net) + LIBRARY_NAMES)
@@ -205,10 +230,18 @@ def plan_net(net, bounds=None, library=None, address_operator: str = "ADR", poin
         prog = prog + "_PRG"
     namer.reserve(prog)
 
-    # FB type names are project-scope names: no variable may take them.
-    for spec in instances_spec.values():
-        if isinstance(spec, dict) and isinstance(spec.get("type"), str) and not namer.taken(spec["type"]):
-            namer.reserve(spec["type"])
+    # FB type names are project-scope names: no variable may take them, and they may
+    # not take a name the program or the net library needs.
+    fb_types: set = set()
+    for original, spec in instances_spec.items():
+        if not isinstance(spec, dict) or not isinstance(spec.get("type"), str) or spec["type"].upper() in fb_types:
+            continue
+        if namer.taken(spec["type"]):
+            raise Pn2plcError(f"type '{spec['type']}' is a name the generated code needs for itself "
+                              f"(the program {prog}, its interface, or the net library): rename the FB type",
+                              element=f"instance '{original}'")
+        fb_types.add(spec["type"].upper())
+        namer.reserve(spec["type"])
     # FB instances first: their names appear in request/event paths the user wrote.
     inst_names: dict[str, str] = {}
     for original in instances_spec:
@@ -224,11 +257,21 @@ def plan_net(net, bounds=None, library=None, address_operator: str = "ADR", poin
     source_index: dict[str, int] = {}
     inputs: list = []
 
+    spelled: dict[tuple, str] = {}  # (instance, PIN) -> the pin as first written
+
+    def same_spelling(inst: str, pin: str, element: str) -> None:
+        """IEC names ignore case: V.Ready and V.READY are one pin, so the net must not treat them as two."""
+        first = spelled.setdefault((inst, pin.upper()), pin)
+        if first != pin:
+            raise Pn2plcError(f"'{inst}.{pin}' and '{inst}.{first}' are the same FB pin (IEC names ignore "
+                              f"case): write it one way", element=element)
+
     def source_for(text: str, element: str, what: str) -> int:
         if text in source_index:
             return source_index[text]
         path = _split_path(text, instances_spec, element, what)
         if path:
+            same_spelling(*path, element)
             src = Source(f"{inst_names[path[0]]}.{path[1]}", text, "fb_output")
         else:
             name = namer.unique(text, "IN")
@@ -270,6 +313,7 @@ def plan_net(net, bounds=None, library=None, address_operator: str = "ADR", poin
             if not path:
                 raise Pn2plcError(f"request '{text}' must be INSTANCE.INPUT (an instance under 'instances')",
                                   element=f"transition '{t.name}'")
+            same_spelling(*path, f"transition '{t.name}'")
             pins.append((inst_names[path[0]], path[1]))
             inst_requests[path[0]].append((path[1], name))
         request_pins[i] = pins
@@ -281,6 +325,12 @@ def plan_net(net, bounds=None, library=None, address_operator: str = "ADR", poin
                 inst, pin = _split_path(src.original, instances_spec, "", "event")
                 if pin not in inst_events[inst]:
                     inst_events[inst].append(pin)
+
+    read_pins: dict[str, set] = {}  # instance -> FB outputs the net reads (upper case)
+    for src in sources:
+        if src.origin == "fb_output":
+            inst, pin = _split_path(src.original, instances_spec, "", "")
+            read_pins.setdefault(inst, set()).add(pin.upper())
 
     fault_index = {}
     for i, t in enumerate(net.transitions):
@@ -315,7 +365,8 @@ def plan_net(net, bounds=None, library=None, address_operator: str = "ADR", poin
             if not is_valid_identifier(pin):
                 raise Pn2plcError(f"parameter '{key}' does not give a valid FB input name", element=element)
             bindings.append((pin, text))
-        in_initialiser = [(p, v) for p, v in bindings if not (pointers_in_body and p in pointers)]
+        _check_pin_uses(original, call, bindings, inst_requests[original], read_pins.get(original, set()))
+        in_initialiser = [(p, v) for p, v in bindings if not (references and p in pointers)]
         initial = "(" + ", ".join(f"{p} := {v}" for p, v in in_initialiser) + ")" if in_initialiser else None
         outputs = (lib or {}).get("outputs")
         instances.append(InstancePlan(
@@ -368,7 +419,7 @@ def plan_net(net, bounds=None, library=None, address_operator: str = "ADR", poin
         request_is_output=request_is_output, request_pins=request_pins, fault_index=fault_index,
         instances=instances, marking_type=mtype, marking_limit=limit, overflow_guard=guard, phases=phases,
         group_of=group_of, consumers=consumers, timer_index=timer_index, on_rise=on_rise, on_fall=on_fall,
-        namer=namer, pointers_in_body=pointers_in_body)
+        namer=namer, pointers_in_body=references, pointer_type="REF_TO" if references else "POINTER TO")
 
 
 def is_switched(net, p: int) -> bool:
@@ -376,5 +427,5 @@ def is_switched(net, p: int) -> bool:
     return place.kind == MONITOR and bool(place.switch)
 
 
-__all__ = ["NetPlan", "timer_names", "InstancePlan", "Source", "plan_net", "program_name", "marking_type_for", "is_switched",
+__all__ = ["NetPlan", "timer_name", "timer_names", "InstancePlan", "Source", "plan_net", "program_name", "marking_type_for", "is_switched",
            "GROUP_SIZE", "PROGRAM_INTERFACE", "PROGRAM_INTERNAL", "PROGRAM_RESERVED"]

@@ -49,16 +49,21 @@ def _mapping_skeleton(plan: NetPlan, style) -> dict:
 def declaration_order(instances) -> list:
     """Instances in net order, except that an instance is declared after the
     instances its pointer bindings name (some compilers resolve initialisers in
-    declaration order). A cycle of bindings keeps the net order."""
-    pending = list(instances)
-    done: set = set()
-    out = []
-    while pending:
-        ready = next((i for i in pending if set(i.pointers.values()) <= done | {i.name}), pending[0])
-        pending.remove(ready)
-        done.add(ready.name)
-        out.append(ready)
-    return out
+    declaration order). Instances that point at each other (a cycle) keep the
+    net order among themselves, after everything the cycle points at."""
+    import networkx as nx
+
+    position = {inst.name: k for k, inst in enumerate(instances)}
+    graph = nx.DiGraph()
+    graph.add_nodes_from(position)
+    graph.add_edges_from((target, inst.name) for inst in instances for target in inst.pointers.values()
+                         if target in position)
+    cycles = nx.condensation(graph)
+    first = {c: min(position[n] for n in cycles.nodes[c]["members"]) for c in cycles}
+    order = nx.lexicographical_topological_sort(cycles, key=first.__getitem__)
+    by_cycle = {c: sorted(cycles.nodes[c]["members"], key=position.__getitem__) for c in cycles}
+    named = {inst.name: inst for inst in instances}
+    return [named[name] for c in order for name in by_cycle[c]]
 
 
 def build_program(plan: NetPlan, style, header: str) -> tuple[iec.Pou, dict]:

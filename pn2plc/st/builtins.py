@@ -270,8 +270,12 @@ def f_adr(comp, e, ctx):
 
 def f_ref(comp, e, ctx):
     """IEC 61131-3 ed. 3 REF(): the reference to a variable (never to a constant)."""
-    if len(e.args) != 1 or e.args[0].output or isinstance(e.args[0].value, A.Lit):
+    if len(e.args) != 1 or e.args[0].output or not isinstance(e.args[0].value, (A.Name, A.Member, A.Index,
+                                                                                 A.Deref)):
         raise ctx.err("REF takes one variable", e.pos)
+    lv = comp.lvalue(e.args[0].value, ctx)
+    if getattr(lv, "const", False):
+        raise ctx.err(f"REF of the constant '{lv.const}'", e.pos)
     code, t = f_adr(comp, e, ctx)
     return code, T.RefToT(t.base)
 

@@ -84,6 +84,10 @@ class ExpressionsMixin:
             if sk in ("enum", "int"):
                 return code
             raise ctx.err(f"cannot assign {src.name} to {dst.name}")
+        if dk == "pointer" and isinstance(dst, T.RefToT):  # ed. 3: typed, set only by REF() or NULL
+            if sk == "void" or (isinstance(src, T.RefToT) and T.reference_compatible(src.base, dst.base)):
+                return code
+            raise ctx.err(f"cannot assign {src.name} to {dst.name}")
         if dk == "pointer":
             if sk == "pointer" or sk == "void":
                 return code

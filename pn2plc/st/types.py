@@ -133,6 +133,13 @@ class RefToT(PointerT):
         self.name = f"REF_TO {base.name}"
 
 
+def reference_compatible(src, dst) -> bool:
+    """A REF_TO src may be assigned to a REF_TO dst: the same type, or an FB derived from it."""
+    if src is dst or src.name == dst.name or "opaque" in (src.kind, dst.kind):
+        return True
+    return isinstance(src, PouT) and isinstance(dst, PouT) and src.derives_from(dst)
+
+
 class RefT(Type):
     kind = "ref"
     size = 8

@@ -12,8 +12,7 @@ from tests.codegen.codegen_nets import reference_net
 
 def _interfaces(target="codesys"):
     project = generate(reference_net(), target=target, style="flat")
-    pointer = "REF_TO" if target == "plcopen" else "POINTER TO"
-    return project, {fb.type: fb for fb in external_interfaces(project.plan, pointer)}
+    return project, {fb.type: fb for fb in external_interfaces(project.plan)}
 
 
 def test_pins_types_and_roles_of_the_reference_net():
@@ -35,7 +34,7 @@ def test_plcopen_target_uses_ed3_references():
     xml = next(iter(project.files.values())).decode("utf-8")
     assert "DRV1.PTAXIS := REF(AX1);" in xml and "ADR(" not in xml
     assert 'member="PTAXIS"' not in xml and 'member="SPEED"' in xml  # constants stay initialisers
-    assert "PTAXIS : REF_TO AXIS;" in external_stubs(project.plan, "REF_TO")["external_DRIVE.st"].decode()
+    assert "PTAXIS : REF_TO AXIS;" in external_stubs(project.plan)["external_DRIVE.st"].decode()
 
 
 @pytest.mark.parametrize("target", ["codesys", "plcopen", "st"])
@@ -108,3 +107,70 @@ def test_fb_outputs_read_as_guards_and_switches_are_promised_and_run():
             "OPENOK": "completion", "READY": "guard", "ENGAGED": "switch", "NSERVICES": "services running"}
         result = verify_random(net, Options(target=target, style="flat"), runs=3, scans=60, seed=1)
         assert result.passed and result.cases == 3 * 60
+
+
+def _two_valves(first: dict, second: dict):
+    places = [Place("a", 1)]
+    transitions = [Transition("t", pre={"a": 1}, post={"a": 1})]
+    return PetriNet("valves", places, transitions, instances={
+        "V1": {"type": "VALVE", **first}, "V2": {"type": "VALVE", **second}})
+
+
+def test_parameters_of_several_instances_merge_into_one_type():
+    project = generate(_two_valves({"SPEED": 1500}, {"SPEED": 1.5}), target="st", style="flat")
+    (valve,) = external_interfaces(project.plan)
+    pin = valve.inputs["SPEED"]
+    assert pin.types == ["ANY_REAL"] and pin.concrete_type == "LREAL"
+    assert "EXTEND" not in pin.text("VAR_INPUT")  # the base-type hint is for pointers only
+    project = generate(_two_valves({"SPEED": 2 ** 40}, {"SPEED": 1}), target="st", style="flat")
+    (valve,) = external_interfaces(project.plan)
+    assert valve.inputs["SPEED"].concrete_type == "LINT"
+    assert "SPEED : LINT;" in external_stubs(project.plan)["external_VALVE.st"].decode()
+
+
+@pytest.mark.parametrize("first,second,message", [
+    ({"SPEED": 1500}, {"SPEED": True}, "'SPEED' is given a BOOL here but a ANY_INT"),
+    ({"SPEED": "T#1s"}, {"SPEED": 2}, "'SPEED' is given a ANY_INT here but a TIME"),
+])
+def test_incompatible_parameters_are_located_errors(first, second, message):
+    from pn2plc.errors import Pn2plcError
+
+    with pytest.raises(Pn2plcError, match=message) as e:
+        generate(_two_valves(first, second), target="st", style="flat")
+    assert e.value.element == "instance 'V2'"
+
+
+def test_one_pin_with_two_jobs_across_instances_is_a_located_error():
+    from pn2plc.errors import Pn2plcError
+
+    places = [Place("a", 1)]
+    transitions = [Transition("go", pre={"a": 1}, post={"a": 1}, request="V1.OK"),
+                   Transition("done", kind="uncontrollable", pre={"a": 1}, event="V2.OK")]
+    net = PetriNet("valves", places, transitions, instances={"V1": {"type": "VALVE"}, "V2": {"type": "VALVE"}})
+    with pytest.raises(Pn2plcError, match="'OK' is an input of one instance and an output") as e:
+        generate(net, target="st", style="flat")
+    assert e.value.element == "instance 'V2'"
+    net = PetriNet("valves", places, transitions[:1], instances={"V1": {"type": "VALVE"},
+                                                                 "V2": {"type": "VALVE", "OK": 3}})
+    with pytest.raises(Pn2plcError, match="'OK' is a parameter here but a request of another instance"):
+        generate(net, target="st", style="flat")
+
+
+def test_stand_ins_extend_the_first_type_of_a_shared_pointer_pin():
+    """A pointer pin bound to a TANK and a BIG_TANK: the stand-in BIG_TANK EXTENDS TANK,
+    as the header asks of the real types, so the strict REF_TO check accepts both."""
+    from pn2plc.codegen.fb_interface import stand_in_bases
+    from pn2plc.equivalence import Options, verify_random
+
+    places = [Place("a", 1), Place("b")]
+    transitions = [Transition("go1", pre={"a": 1}, post={"b": 1}, request="F1.REQ"),
+                   Transition("go2", pre={"b": 1}, post={"a": 1}, request="F2.REQ")]
+    net = PetriNet("tanks", places, transitions, instances={
+        "S1": {"type": "TANK"}, "S2": {"type": "BIG_TANK"},
+        "F1": {"type": "FILLER", "tank": "S1"}, "F2": {"type": "FILLER", "tank": "S2"}})
+    project = generate(net, target="plcopen", style="flat")
+    interfaces = external_interfaces(project.plan)
+    assert stand_in_bases(interfaces) == {"BIG_TANK": "TANK"}
+    stubs = external_stubs(project.plan)
+    assert "FUNCTION_BLOCK BIG_TANK EXTENDS TANK" in stubs["external_BIG_TANK.st"].decode()
+    assert verify_random(net, Options(target="plcopen", style="flat"), runs=2, scans=30).passed

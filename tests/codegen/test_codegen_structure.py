@@ -303,3 +303,62 @@ def test_report_lists_every_rename():
     assert "request of 'IF' -> IF_REQ" in report
     assert "input 'FAULT' -> FAULT_2" in report
     assert "names changed" not in generate(reference_net(), target="st", style="flat").report
+
+
+@pytest.mark.parametrize("transitions,instances,message", [
+    ([Transition("go", pre={"a": 1}, request="V.OPEN", guard="V.Ready"),
+      Transition("done", kind="uncontrollable", pre={"a": 1}, event="V.READY")],
+     {"V": {"type": "VALVE"}}, "'V.Ready' and 'V.READY' are the same FB pin"),
+    ([Transition("go", pre={"a": 1}, request="V.open"), Transition("go2", pre={"a": 1}, request="V.OPEN")],
+     {"V": {"type": "VALVE"}}, "'V.OPEN' and 'V.open' are the same FB pin"),
+    ([Transition("go", pre={"a": 1}, request="V.OPEN")], {"V": {"type": "VALVE", "call": "never"}},
+     "call: never, but the net drives"),
+    ([Transition("go", pre={"a": 1}, request="V.OPEN")], {"V": {"type": "VALVE", "OPEN": 5}},
+     "'OPEN' is both a parameter and a request input"),
+    ([Transition("done", kind="uncontrollable", pre={"a": 1}, event="V.OK")], {"V": {"type": "VALVE", "OK": True}},
+     "'OK' is both a parameter (an input) and an output"),
+    ([Transition("go", pre={"a": 1}, request="V.OK"),
+      Transition("done", kind="uncontrollable", pre={"a": 1}, event="V.OK")], {"V": {"type": "VALVE"}},
+     "'OK' is both a request input and an output"),
+])
+def test_conflicting_uses_of_an_fb_pin_are_located_errors(transitions, instances, message):
+    net = PetriNet("pins", [Place("a", 1)], transitions, instances=instances)
+    with pytest.raises(Pn2plcError, match=re.escape(message)) as e:
+        generate(net, target="st", style="flat")
+    assert e.value.element
+
+
+@pytest.mark.parametrize("fb_type", ["M", "PN_K", "X_COORDINATION", "PN_PLACE", "places"])
+def test_fb_type_names_the_program_needs_are_refused(fb_type):
+    net = PetriNet("x", [Place("a", 1)], [Transition("t", pre={"a": 1})],
+                   instances={"F": {"type": fb_type}, "G": {"type": fb_type}})
+    with pytest.raises(Pn2plcError, match=f"type '{fb_type}' is a name the generated code needs") as e:
+        generate(net, target="st", style="flat")
+    assert e.value.element == "instance 'F'"
+
+
+def test_lint_range_of_parameters():
+    base = reference_net()
+    for value, ok in ((-2 ** 63, True), (2 ** 63 - 1, True), (2 ** 63, False), (-2 ** 63 - 1, False)):
+        net = PetriNet("x", base.places, [Transition("a", pre={"idle": 1})], instances={"F": {"type": "X", "P": value}})
+        if ok:
+            assert f"P := {value}" in generate(net, target="st", style="flat").files["X_COORDINATION.st"].decode()
+        else:
+            with pytest.raises(Pn2plcError, match="does not fit a LINT"):
+                generate(net, target="st", style="flat")
+
+
+@pytest.mark.parametrize("pointers,expected", [
+    ({"A": "B"}, ["B", "A", "C"]),                      # a target first
+    ({"A": "A"}, ["A", "B", "C"]),                      # a self-pointer changes nothing
+    ({"A": "B", "B": "A"}, ["A", "B", "C"]),            # a cycle keeps the net order
+    ({"C": "A", "A": "B", "B": "A"}, ["A", "B", "C"]),  # after the cycle it points at
+    ({"A": "C", "B": "C"}, ["C", "A", "B"]),
+])
+def test_pointer_targets_are_declared_first(pointers, expected):
+    from pn2plc.codegen.plan import InstancePlan
+    from pn2plc.codegen.program import declaration_order
+
+    instances = [InstancePlan(name, name, "T", None, [], pointers={"PT": pointers[name]} if name in pointers else {})
+                 for name in "ABC"]
+    assert [i.name for i in declaration_order(instances)] == expected

@@ -127,13 +127,29 @@ END_PROGRAM"""
     assert rt.read("wasnull") is False and rt.read("isnull") is False
 
 
+def test_ed3_reference_to_a_derived_fb():
+    src = """FUNCTION_BLOCK SILO VAR_OUTPUT level : INT; END_VAR END_FUNCTION_BLOCK
+FUNCTION_BLOCK BIG_SILO EXTENDS SILO END_FUNCTION_BLOCK
+PROGRAM MAIN VAR b : BIG_SILO; r : REF_TO SILO; END_VAR
+r := REF(b); r^.level := 3;
+END_PROGRAM"""
+    assert run(src).read("b.level") == 3
+
+
 @pytest.mark.parametrize("body,msg", [
     ("r := 0;", "cannot assign"),
     ("r := REF(5);", "REF takes one variable"),
     ("r := REF(x) + 2;", "'+' on REF_TO INT"),
+    ("r := REF(y);", "cannot assign REF_TO REAL to REF_TO INT"),
+    ("r := ADR(x);", "cannot assign POINTER TO INT to REF_TO INT"),
+    ("r := REF(c);", "REF of the constant 'C'"),
+    ("r := REF(x + 1);", "REF takes one variable"),
+    ("f := REF(s);", "cannot assign REF_TO SILO to REF_TO PUMP"),
 ])
 def test_ed3_references_refuse_what_the_standard_refuses(body, msg):
-    src = f"PROGRAM MAIN VAR r : REF_TO INT; x : INT; END_VAR {body} END_PROGRAM"
+    src = ("FUNCTION_BLOCK SILO END_FUNCTION_BLOCK FUNCTION_BLOCK PUMP END_FUNCTION_BLOCK "
+           f"PROGRAM MAIN VAR r : REF_TO INT; x : INT; y : REAL; s : SILO; f : REF_TO PUMP; END_VAR "
+           f"VAR CONSTANT c : INT := 1; END_VAR {body} END_PROGRAM")
     with pytest.raises(StError) as ei:
         run(src)
     assert msg in str(ei.value)

@@ -4,7 +4,7 @@
    Target: st; style: oop; alloc: dynamic
    Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
    Call CELL_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
-   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle.
+   every call is one scan. Timed transitions run on TON: a delay is accurate to one task cycle.
    External FB types: not generated; the project must provide them with at least these pins.
      FUNCTION_BLOCK DRIVE (instances DRV1)
        VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)

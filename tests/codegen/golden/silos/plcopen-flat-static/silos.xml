@@ -364,7 +364,7 @@
    Target: plcopen; style: flat; alloc: static
    Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
    Call SILOS_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
-   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle.
+   every call is one scan. Timed transitions run on TON: a delay is accurate to one task cycle.
    External FB types: not generated; the project must provide them with at least these pins.
      FUNCTION_BLOCK SILO (instances S1)
        (no pins used: declared only)

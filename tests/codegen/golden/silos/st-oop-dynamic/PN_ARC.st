@@ -4,7 +4,7 @@
    Target: st; style: oop; alloc: dynamic
    Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
    Call SILOS_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
-   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle. *)
+   every call is one scan. Timed transitions run on TON: a delay is accurate to one task cycle. *)
 (* One arc of a transition, as a node of a singly linked list.
    Enabling arcs: WEIGHT is the Pre weight and GATE, when set, points to the
    switch of a switchable monitor place (the arc restricts only while GATE^ is TRUE).

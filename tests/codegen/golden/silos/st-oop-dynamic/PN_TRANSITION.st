@@ -4,7 +4,7 @@
    Target: st; style: oop; alloc: dynamic
    Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
    Call SILOS_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
-   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle. *)
+   every call is one scan. Timed transitions run on TON: a delay is accurate to one task cycle. *)
 (* A Petri-net transition: its enabling arcs (preset), its firing arcs (the
    marking change), and a candidate flag that says whether it must be evaluated
    in this scan. Candidate flags are what makes a scan's work proportional to

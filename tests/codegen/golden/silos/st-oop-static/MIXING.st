@@ -4,7 +4,7 @@
    Target: st; style: oop; alloc: static
    Scan contract: events, uncontrollable phase, timed phase, one-pass controllable phase, FB calls (SEMANTICS.md).
    Call SILOS_COORDINATION once per cycle from exactly one cyclic task, and from nowhere else:
-   every call is one scan. Timed transitions run on TON, so a delay holds to one task cycle. *)
+   every call is one scan. Timed transitions run on TON: a delay is accurate to one task cycle. *)
 (* Operation FB that mixes the liquid of a silo for T_MIX. *)
 FUNCTION_BLOCK MIXING IMPLEMENTS SUSPEND_AND_RESET
 VAR_INPUT

@@ -29,7 +29,7 @@ def nets(draw, max_places: int = 6, max_transitions: int = 7, monitors: bool = T
     n_monitors = draw(st.integers(0, 2)) if monitors else 0
     for j in range(n_monitors):
         switch = draw(st.sampled_from([None, f"SW{j}"]))
-        switch = switch and (fb_pin(f"ENGAGED{j}") or switch)
+        switch = switch and (fb_pin(draw(st.sampled_from([f"ENGAGED{j}", "STATE"]))) or switch)
         marking = draw(st.integers(-1 if switch else 0, 2))
         places.append(Place(f"mon{j}", marking, kind=MONITOR, switch=switch, constraint=f"c{j}"))
     names = [p.name for p in places]
@@ -48,14 +48,14 @@ def nets(draw, max_places: int = 6, max_transitions: int = 7, monitors: bool = T
             options["edge"] = draw(st.sampled_from(["rising", "rising", "level"]))
             # a few transitions share one signal: two events on one wire
             options["signal"] = draw(st.sampled_from([f"u{i}", f"u{i}", "shared"]))
-            event = fb_pin(f"DONE{i}")
+            event = fb_pin(draw(st.sampled_from([f"DONE{i}", "STATE"])))  # one output may serve several reads
             if event:
                 options["signal"], options["event"] = None, event
         elif kind == "timed":
             options["delay_ms"] = draw(st.sampled_from([0, 10, 20, 35, 100]))
         else:
             if guards and draw(st.booleans()):
-                options["guard"] = fb_pin(f"READY{i}") or f"g{i}"
+                options["guard"] = fb_pin(draw(st.sampled_from([f"READY{i}", "STATE"]))) or f"g{i}"
             request, also = fb_pin(f"REQ{i}"), fb_pin(f"ALSO{i}")
             if request:  # one request may drive two FB inputs
                 options["request"] = [request, also] if also and also != request else request

@@ -214,6 +214,8 @@ class Symbols:
                 pt.interfaces.append(it)
         self._scope = {d.name: d for d in pou.vars if d.constant and d.init is not None}
         for d in pou.vars:
+            if d.name in pt.vars and pt.vars[d.name].owner is pt and d.section != "VAR_EXTERNAL":
+                raise self.error(f"variable '{d.name}' is declared twice", pou.file, pou.name, d.pos)
             if d.name in pt.vars and pt.vars[d.name].owner is not pt and d.section != "VAR_EXTERNAL":
                 raise self.error(f"variable '{d.name}' is already declared in base '{pt.base.name}'",
                                  pou.file, pou.name, d.pos)

@@ -201,6 +201,8 @@ PROGRAM MAIN VAR r : INT; END_VAR r := F(21); END_PROGRAM"""
     ("PROGRAM MAIN VAR CONSTANT c : INT := 1; END_VAR c := 2; END_PROGRAM", "cannot assign to the constant"),
     ("PROGRAM MAIN VAR x : INT; END_VAR EXIT; END_PROGRAM", "EXIT outside a loop"),
     ("PROGRAM MAIN VAR s : STRING; END_VAR s := 'a' + 'b'; END_PROGRAM", "use CONCAT"),
+    ("PROGRAM MAIN VAR x : INT; X : REAL; END_VAR x := 1; END_PROGRAM", "variable 'X' is declared twice"),
+    ("PROGRAM MAIN VAR_INPUT a : BOOL; END_VAR VAR A : BOOL; END_VAR END_PROGRAM", "'A' is declared twice"),
 ])
 def test_type_errors_are_located(src, msg):
     with pytest.raises(StError) as ei:

@@ -104,7 +104,10 @@ class OopStyle:
         for name, size, init in flag_declarations(plan):
             vtype = BOOL if size is None else iec.Array(((1, size),), BOOL)
             local.append(iec.Variable(name, vtype, init))
-        local.append(iec.Variable("PN_READY", BOOL, None, "the arc lists are built"))
+        local.append(iec.Variable("PN_READY", BOOL, None, "the initial marking is set"))
+        if self.alloc == "static":
+            local.append(iec.Variable("PN_LINKED_AT", iec.Pointer(iec.Derived("PN_TRANSITION")), None,
+                                      "where PN_TRANSITIONS was when the lists were built"))
         if self.alloc == "static":
             local.append(iec.Variable("PN_ARCS", iec.Array(((1, n_a + self._gated_count(arcs)),),
                                                         iec.Derived("PN_ARC")), None, "arc list nodes"))
@@ -142,16 +145,18 @@ class OopStyle:
         return sum(1 for a in arcs if a[3] == 3)
 
     def preamble(self, plan: NetPlan, out) -> None:
-        """First scan: build the arc and consumer lists from the constant tables."""
+        """First scan: the initial marking. First scan and after an online change that
+        moved the program's data (static alloc): link places and transitions."""
         net = plan.net
         arcs, links = self._tables(plan)
         plain = [a for a in arcs if a[3] != 3]
         gated = [a for a in arcs if a[3] == 3]
         static = self.alloc == "static"
-        out.comment("first scan: link places and transitions (arc lists from the constant tables)")
         if not static:
             out.comment("alloc dynamic: needs 'Use dynamic memory allocation' (heap size) in the "
-                        "application properties; __NEW is a CODESYS extension")
+                        "application properties; __NEW is a CODESYS extension. The lists are built once: "
+                        "an online change that moves the program's data needs a reset.")
+        out.comment("first scan: the initial marking")
         out("IF NOT PN_READY THEN")
         out.indent()
         out("PN_READY := TRUE;")
@@ -159,6 +164,34 @@ class OopStyle:
             out(f"FOR PN_K := 1 TO {len(net.places)} DO")
             out.indent()
             out(f"places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := {plan.marking_limit});")
+            out.dedent()
+            out("END_FOR;")
+        if static:
+            out.dedent()
+            out("END_IF;")
+            out.comment("first scan, and after an online change moved the program's data (its pointers would be "
+                        "stale): link places and transitions from the constant tables; markings are kept")
+            out("IF PN_LINKED_AT <> ADR(PN_TRANSITIONS[1]) THEN")
+            out.indent()
+            out("PN_LINKED_AT := ADR(PN_TRANSITIONS[1]);")
+            # every transition is re-evaluated once: candidate flags are only ever conservative
+            for name, size, _init in flag_declarations(plan):
+                if size is None:
+                    out(f"{name} := TRUE;")
+                elif size == 1:
+                    out(f"{name}[1] := TRUE;")
+                else:
+                    out(f"FOR PN_K := 1 TO {size} DO")
+                    out.indent()
+                    out(f"{name}[PN_K] := TRUE;")
+                    out.dedent()
+                    out("END_FOR;")
+        else:
+            out.comment("link places and transitions from the constant tables")
+        if links:
+            out(f"FOR PN_K := 1 TO {len(net.places)} DO")
+            out.indent()
+            out("places[PN_K].clearConsumers();")
             out.dedent()
             out("END_FOR;")
         if net.transitions:

@@ -30,7 +30,7 @@ PROGRAM_INTERFACE = ("M", "places", "FAULT", "FAULT_COUNT", "OVERFLOW")
 # (a net may well have a signal K or a request READY); net names yield to both.
 PROGRAM_INTERNAL = ("PN_K", "PN_CAND", "PN_MEM", "PN_TMR", "PN_TIMING", "PN_FAULT_PENDING",
                     "PN_CG_U", "PN_CG_T", "PN_CG_C", "PN_ANY_U", "PN_ANY_T", "PN_ANY_C",
-                    "PN_TRANSITIONS", "PN_READY", "PN_ARCS", "PN_LINKS", "PN_PA", "PN_PL", "PN_ALLOC_FAULT",
+                    "PN_TRANSITIONS", "PN_READY", "PN_LINKED_AT", "PN_ARCS", "PN_LINKS", "PN_PA", "PN_PL", "PN_ALLOC_FAULT",
                     "PN_M_INIT", "PN_T_PHASE", "PN_T_GROUP", "PN_T_ARMED", "PN_ARC_T", "PN_ARC_P", "PN_ARC_W",
                     "PN_ARC_KIND", "PN_LINK_P", "PN_LINK_T")
 PROGRAM_RESERVED = PROGRAM_INTERFACE + PROGRAM_INTERNAL

@@ -199,3 +199,40 @@ def test_silo_example_runs_like_the_net(style, alloc):
     assert project.mapping["marking_type"] == "INT"
     for seed in (1, 2, 3):
         assert compare(net, project, random_rows(net, 400, seed, p=0.4), SILO_STUBS) is None
+
+
+@pytest.mark.parametrize("net_name", ["silos", "cell"])
+def test_oop_relinks_after_an_online_change_and_keeps_the_marking(net_name):
+    """An online change may move the program's data and leave its pointers stale.
+    The static oop program notices (PN_LINKED_AT no longer is where PN_TRANSITIONS
+    is) and rebuilds every list; here the lists are wiped and the sentinel cleared
+    mid-run, and the program must go on exactly like the net."""
+    from pathlib import Path
+
+    from pn2plc.cli.common import supervised
+    from pn2plc.equivalence import EmittedEngine
+    from pn2plc.io import load_net
+    from pn2plc.semantics import ReferenceEngine
+
+    if net_name == "silos":
+        net = supervised(load_net(str(Path(__file__).resolve().parents[2] / "examples" / "silos" / "net.yaml")))
+    else:
+        net = reference_net()
+    project = generate(net, target="st", style="oop")
+    emitted, reference = EmittedEngine(net, project=project), ReferenceEngine(net, dt_ms=10)
+    rows = random_rows(net, 300, seed=3)
+    moved = 0
+    for k, row in enumerate(rows):
+        if k % 50 == 25:  # "online change": stale lists, sentinel says the data moved
+            rt = emitted.runtime
+            for p in range(1, len(net.places) + 1):
+                rt.write(f"places[{p}].CONSUMERS", None)
+            for t in range(1, len(net.transitions) + 1):
+                rt.write(f"PN_TRANSITIONS[{t}].INPUTS", None)
+                rt.write(f"PN_TRANSITIONS[{t}].CHANGES", None)
+            rt.write("PN_LINKED_AT", None)
+            moved += 1
+        want, got = reference.scan(row), emitted.scan(row)
+        assert (got.marking, got.requests, got.faults, got.fault_count) == \
+            (want.marking, want.requests, want.faults, want.fault_count), f"scan {k}"
+    assert moved == 6 and any(m for m in want.marking)

@@ -59,16 +59,20 @@ def test_shipped_types_are_not_listed():
     assert [fb.type for fb in external_interfaces(plcopen.plan)] == ["SILO"]
 
 
-def test_instances_of_different_types_on_one_pin_are_called_out():
+def _two_tanks() -> PetriNet:
+    """Two fillers of one type, bound to a TANK and to a BIG_TANK."""
     places = [Place("a", 1), Place("b")]
     transitions = [Transition("go1", pre={"a": 1}, post={"b": 1}, request="F1.REQ"),
                    Transition("go2", pre={"b": 1}, post={"a": 1}, request="F2.REQ")]
-    net = PetriNet("mix", places, transitions, instances={
+    return PetriNet("tanks", places, transitions, instances={
         "S1": {"type": "TANK"}, "S2": {"type": "BIG_TANK"},
-        "F1": {"type": "FILLER", "silo": "S1"}, "F2": {"type": "FILLER", "silo": "S2"}})
-    project = generate(net, target="st", style="flat")
+        "F1": {"type": "FILLER", "tank": "S1"}, "F2": {"type": "FILLER", "tank": "S2"}})
+
+
+def test_instances_of_different_types_on_one_pin_are_called_out():
+    project = generate(_two_tanks(), target="st", style="flat")
     (filling,) = [fb for fb in external_interfaces(project.plan) if fb.type == "FILLER"]
-    pin = filling.inputs["PTSILO"]
+    pin = filling.inputs["PTTANK"]
     assert pin.types == ["POINTER TO TANK", "POINTER TO BIG_TANK"]
     assert "declare it with a base type they all EXTEND" in pin.text("VAR_INPUT")
     assert all(len(line) <= 110 for line in interface_lines([filling]))
@@ -162,12 +166,7 @@ def test_stand_ins_extend_the_first_type_of_a_shared_pointer_pin():
     from pn2plc.codegen.fb_interface import stand_in_bases
     from pn2plc.equivalence import Options, verify_random
 
-    places = [Place("a", 1), Place("b")]
-    transitions = [Transition("go1", pre={"a": 1}, post={"b": 1}, request="F1.REQ"),
-                   Transition("go2", pre={"b": 1}, post={"a": 1}, request="F2.REQ")]
-    net = PetriNet("tanks", places, transitions, instances={
-        "S1": {"type": "TANK"}, "S2": {"type": "BIG_TANK"},
-        "F1": {"type": "FILLER", "tank": "S1"}, "F2": {"type": "FILLER", "tank": "S2"}})
+    net = _two_tanks()
     project = generate(net, target="plcopen", style="flat")
     interfaces = external_interfaces(project.plan)
     assert stand_in_bases(interfaces) == {"BIG_TANK": "TANK"}

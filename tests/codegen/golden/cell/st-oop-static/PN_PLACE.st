@@ -31,6 +31,9 @@ VAR_INPUT
 END_VAR
 MARKING := M0;
 MAX_TOKENS := MAX_MARKING;
+END_METHOD
+METHOD clearConsumers
+(* Empties the consumer list before it is built (again, after an online change). *)
 CONSUMERS := 0;
 END_METHOD
 METHOD setArcs

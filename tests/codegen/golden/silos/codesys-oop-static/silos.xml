@@ -223,8 +223,7 @@ END_TYPE</xhtml>
               <body>
                 <ST>
                   <xhtml xmlns="http://www.w3.org/1999/xhtml">MARKING := M0;
-MAX_TOKENS := MAX_MARKING;
-CONSUMERS := 0;</xhtml>
+MAX_TOKENS := MAX_MARKING;</xhtml>
                 </ST>
               </body>
               <InterfaceAsPlainText>
@@ -233,6 +232,27 @@ VAR_INPUT
     M0 : PN_MARKING;
     MAX_MARKING : PN_MARKING;
 END_VAR</xhtml>
+              </InterfaceAsPlainText>
+              <addData />
+            </Method>
+          </data>
+          <data name="http://www.3s-software.com/plcopenxml/method" handleUnknown="implementation">
+            <Method name="clearConsumers" ObjectId="2a8c4f32-f74f-5ecc-a72f-b87c319c43b6">
+              <interface>
+                <addData>
+                  <data name="http://www.3s-software.com/plcopenxml/accessmodifiers" handleUnknown="implementation">
+                    <AccessModifiers />
+                  </data>
+                </addData>
+              </interface>
+              <body>
+                <ST>
+                  <xhtml xmlns="http://www.w3.org/1999/xhtml">(* Empties the consumer list before it is built (again, after an online change). *)
+CONSUMERS := 0;</xhtml>
+                </ST>
+              </body>
+              <InterfaceAsPlainText>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml">METHOD clearConsumers</xhtml>
               </InterfaceAsPlainText>
               <addData />
             </Method>
@@ -6399,7 +6419,19 @@ END_VAR</xhtml>
                 <BOOL />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> the arc lists are built</xhtml>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> the initial marking is set</xhtml>
+              </documentation>
+            </variable>
+            <variable name="PN_LINKED_AT">
+              <type>
+                <pointer>
+                  <baseType>
+                    <derived name="PN_TRANSITION" />
+                  </baseType>
+                </pointer>
+              </type>
+              <documentation>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> where PN_TRANSITIONS was when the lists were built</xhtml>
               </documentation>
             </variable>
             <variable name="PN_ARCS">
@@ -6840,11 +6872,22 @@ END_VAR</xhtml>
         </interface>
         <body>
           <ST>
-            <xhtml xmlns="http://www.w3.org/1999/xhtml">(* first scan: link places and transitions (arc lists from the constant tables) *)
+            <xhtml xmlns="http://www.w3.org/1999/xhtml">(* first scan: the initial marking *)
 IF NOT PN_READY THEN
     PN_READY := TRUE;
     FOR PN_K := 1 TO 26 DO
         places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 32767);
+    END_FOR;
+END_IF;
+(* first scan, and after an online change moved the program's data (its pointers would be stale): link places and transitions from the constant tables; markings are kept *)
+IF PN_LINKED_AT &lt;&gt; ADR(PN_TRANSITIONS[1]) THEN
+    PN_LINKED_AT := ADR(PN_TRANSITIONS[1]);
+    PN_ANY_U := TRUE;
+    PN_CG_U[1] := TRUE;
+    PN_ANY_C := TRUE;
+    PN_CG_C[1] := TRUE;
+    FOR PN_K := 1 TO 26 DO
+        places[PN_K].clearConsumers();
     END_FOR;
     FOR PN_K := 1 TO 22 DO
         CASE PN_T_PHASE[PN_K] OF
@@ -7381,7 +7424,8 @@ VAR
     PN_CG_U : ARRAY[1..1] OF BOOL := [TRUE];
     PN_ANY_C : BOOL := TRUE;
     PN_CG_C : ARRAY[1..1] OF BOOL := [TRUE];
-    PN_READY : BOOL; (* the arc lists are built *)
+    PN_READY : BOOL; (* the initial marking is set *)
+    PN_LINKED_AT : POINTER TO PN_TRANSITION; (* where PN_TRANSITIONS was when the lists were built *)
     PN_ARCS : ARRAY[1..84] OF PN_ARC; (* arc list nodes *)
     PN_LINKS : ARRAY[1..16] OF PN_LINK; (* consumer list nodes *)
     PN_MEM : ARRAY[1..13] OF BOOL; (* value of each watched input in the previous scan *)
@@ -7474,6 +7518,7 @@ END_VAR</xhtml>
         </Object>
         <Object Name="PN_PLACE" ObjectId="3fdc38b0-83a6-59df-8d7d-376747fc0abf">
           <Object Name="setInitialMarking" ObjectId="9c1f756d-e20c-5cc8-9e91-1a77be9e6252" />
+          <Object Name="clearConsumers" ObjectId="2a8c4f32-f74f-5ecc-a72f-b87c319c43b6" />
           <Object Name="setArcs" ObjectId="026d70ac-cc72-5874-9ba2-7334fec47711" />
           <Object Name="canAdd" ObjectId="afae3693-1379-5cb0-a386-09848d51a8f7" />
           <Object Name="updateMarking" ObjectId="21b3a673-b0e6-5034-8403-557d9405c559" />

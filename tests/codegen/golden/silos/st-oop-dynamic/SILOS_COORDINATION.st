@@ -47,7 +47,7 @@ VAR
     PN_CG_U : ARRAY[1..1] OF BOOL := [TRUE];
     PN_ANY_C : BOOL := TRUE;
     PN_CG_C : ARRAY[1..1] OF BOOL := [TRUE];
-    PN_READY : BOOL; (* the arc lists are built *)
+    PN_READY : BOOL; (* the initial marking is set *)
     PN_PA : POINTER TO PN_ARC;
     PN_PL : POINTER TO PN_LINK;
     PN_ALLOC_FAULT : BOOL; (* __NEW returned 0: the net is not built *)
@@ -67,12 +67,16 @@ VAR CONSTANT
     PN_LINK_P : ARRAY[1..16] OF DINT := [1, 3, 6, 7, 9, 11, 13, 15, 17, 20, 21, 23, 2(25), 2(26)];
     PN_LINK_T : ARRAY[1..16] OF DINT := [1, 2, 2(3), 4, 5, 6, 7, 8, 2(9), 10, 2, 8, 4, 9];
 END_VAR
-(* first scan: link places and transitions (arc lists from the constant tables) *)
-(* alloc dynamic: needs 'Use dynamic memory allocation' (heap size) in the application properties; __NEW is a CODESYS extension *)
+(* alloc dynamic: needs 'Use dynamic memory allocation' (heap size) in the application properties; __NEW is a CODESYS extension. The lists are built once: an online change that moves the program's data needs a reset. *)
+(* first scan: the initial marking *)
 IF NOT PN_READY THEN
     PN_READY := TRUE;
     FOR PN_K := 1 TO 26 DO
         places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 32767);
+    END_FOR;
+    (* link places and transitions from the constant tables *)
+    FOR PN_K := 1 TO 26 DO
+        places[PN_K].clearConsumers();
     END_FOR;
     FOR PN_K := 1 TO 22 DO
         CASE PN_T_PHASE[PN_K] OF

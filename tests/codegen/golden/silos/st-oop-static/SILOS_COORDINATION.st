@@ -47,7 +47,8 @@ VAR
     PN_CG_U : ARRAY[1..1] OF BOOL := [TRUE];
     PN_ANY_C : BOOL := TRUE;
     PN_CG_C : ARRAY[1..1] OF BOOL := [TRUE];
-    PN_READY : BOOL; (* the arc lists are built *)
+    PN_READY : BOOL; (* the initial marking is set *)
+    PN_LINKED_AT : POINTER TO PN_TRANSITION; (* where PN_TRANSITIONS was when the lists were built *)
     PN_ARCS : ARRAY[1..84] OF PN_ARC; (* arc list nodes *)
     PN_LINKS : ARRAY[1..16] OF PN_LINK; (* consumer list nodes *)
     PN_MEM : ARRAY[1..13] OF BOOL; (* value of each watched input in the previous scan *)
@@ -66,11 +67,22 @@ VAR CONSTANT
     PN_LINK_P : ARRAY[1..16] OF DINT := [1, 3, 6, 7, 9, 11, 13, 15, 17, 20, 21, 23, 2(25), 2(26)];
     PN_LINK_T : ARRAY[1..16] OF DINT := [1, 2, 2(3), 4, 5, 6, 7, 8, 2(9), 10, 2, 8, 4, 9];
 END_VAR
-(* first scan: link places and transitions (arc lists from the constant tables) *)
+(* first scan: the initial marking *)
 IF NOT PN_READY THEN
     PN_READY := TRUE;
     FOR PN_K := 1 TO 26 DO
         places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 32767);
+    END_FOR;
+END_IF;
+(* first scan, and after an online change moved the program's data (its pointers would be stale): link places and transitions from the constant tables; markings are kept *)
+IF PN_LINKED_AT <> ADR(PN_TRANSITIONS[1]) THEN
+    PN_LINKED_AT := ADR(PN_TRANSITIONS[1]);
+    PN_ANY_U := TRUE;
+    PN_CG_U[1] := TRUE;
+    PN_ANY_C := TRUE;
+    PN_CG_C[1] := TRUE;
+    FOR PN_K := 1 TO 26 DO
+        places[PN_K].clearConsumers();
     END_FOR;
     FOR PN_K := 1 TO 22 DO
         CASE PN_T_PHASE[PN_K] OF

@@ -9,7 +9,11 @@
    (every transition evaluated every scan). Target: >= 10x fewer statements
    on quiescent scans.
 
-    python bench/bench_codegen.py [--sizes 1000,10000,100000] [--no-runtime]
+    python bench/bench_codegen.py [--sizes 1000,10000,100000] [--repeat 3] [--no-runtime]
+
+Each generation runs in a process of its own (as ``pn2plc generate`` does),
+after an untimed warm-up (imports, templates); the best of ``--repeat`` runs
+is printed.
 """
 
 from __future__ import annotations
@@ -87,19 +91,33 @@ def thesis_scheme_st(net: PetriNet) -> str:
     return "\n".join(lines) + "\n"
 
 
-def bench_generation(sizes):
-    print("== generation time (random sparse nets, ~3 arcs per transition) ==")
+def time_one(n: int, style: str, target: str) -> tuple[float, int, int]:
+    """(seconds, bytes, lines) of one generation, as one ``pn2plc generate`` does it."""
+    generate(random_sparse_net(10), target=target, style=style, bounds=None)  # imports, templates: not timed
+    net = random_sparse_net(n)
+    t0 = time.perf_counter()
+    project = generate(net, target=target, style=style, bounds=None)
+    dt = time.perf_counter() - t0
+    return dt, sum(len(v) for v in project.files.values()), sum(v.count(b"\n") for v in project.files.values())
+
+
+def bench_generation(sizes, repeat: int = 3):
+    """Each generation in a process of its own, as the CLI runs it: in one long
+    process the heap of the previous (100 MB) project distorts the next timing."""
+    import subprocess
+
+    print("== generation time (random sparse nets, ~3 arcs per transition; one process each) ==")
     print(f"{'transitions':>11} {'style':>5} {'target':>8} {'seconds':>8} {'bytes':>12} {'lines':>9}")
     times = {}
     for n in sizes:
-        net = random_sparse_net(n)
         for style in ("flat", "oop"):
             for target in ("codesys", "st"):
-                t0 = time.perf_counter()
-                project = generate(net, target=target, style=style, bounds=None)
-                dt = time.perf_counter() - t0
-                size = sum(len(v) for v in project.files.values())
-                lines = sum(v.count(b"\n") for v in project.files.values())
+                runs = []
+                for _ in range(repeat):  # the best of a few runs: the code's time, not the machine's noise
+                    out = subprocess.run([sys.executable, __file__, "--one", str(n), style, target], check=True,
+                                         capture_output=True, text=True).stdout.split()
+                    runs.append((float(out[0]), int(out[1]), int(out[2])))
+                dt, size, lines = min(runs)
                 times[(n, style, target)] = dt
                 print(f"{n:>11} {style:>5} {target:>8} {dt:>8.2f} {size:>12,} {lines:>9,}")
     for style in ("flat", "oop"):
@@ -179,8 +197,13 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", default="1000,10000,100000")
     ap.add_argument("--no-runtime", action="store_true")
+    ap.add_argument("--repeat", type=int, default=3, help="runs per generation figure (the best is shown)")
+    ap.add_argument("--one", nargs=3, metavar=("N", "STYLE", "TARGET"), help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
-    bench_generation([int(s) for s in args.sizes.split(",") if s])
+    if args.one:
+        print(*time_one(int(args.one[0]), args.one[1], args.one[2]))
+        return
+    bench_generation([int(s) for s in args.sizes.split(",") if s], max(1, args.repeat))
     if not args.no_runtime:
         bench_work_per_scan()
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 from pn2plc.codegen import iec
 from pn2plc.codegen.names import comment_text
 from pn2plc.codegen.plan import NetPlan, is_switched, timer_name
-from pn2plc.codegen.scan import flag_declarations, mark_statements, run_length
+from pn2plc.codegen.scan import flag_declarations, mark_statements, run_length, timer_array, timer_element
 
 BOOL = iec.Elementary("BOOL")
 
@@ -97,11 +97,13 @@ class FlatStyle:
         pass
 
     def timer(self, plan: NetPlan, k: int) -> str:
-        # One TON per timed transition, not an array of them: IEC 61131-3 ed. 2
-        # compilers (matiec, for one) have no arrays of FB instances.
-        return timer_name(k)
+        # The portable flat style has one TON per timed transition, not an array of
+        # them: IEC 61131-3 ed. 2 compilers (matiec, for one) have no arrays of FB instances.
+        return timer_name(k) if plan.scalar_timers else timer_element(k)
 
     def timer_variables(self, plan: NetPlan) -> list:
+        if not plan.scalar_timers:
+            return timer_array(plan)
         return [iec.Variable(self.timer(plan, k), iec.Derived("TON"), None,
                              comment_text(f"on-delay of {plan.net.transitions[t].name}"))
                 for t, k in plan.timer_index.items()]

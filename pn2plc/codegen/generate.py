@@ -151,7 +151,7 @@ def build_project(net, options: GenerateOptions) -> tuple[iec.Project, NetPlan, 
         from pn2plc.services import codegen_catalog
 
         catalog = {**codegen_catalog(services), **catalog}
-    plan = plan_net(net, bounds=bounds, library=catalog, references=options.target == "plcopen")
+    plan = plan_net(net, bounds=bounds, library=catalog, portable=options.target == "plcopen")
     header = header_text(net, plan, options)
     if options.style == "flat":
         from pn2plc.codegen.flat import FlatStyle

@@ -16,7 +16,7 @@ from __future__ import annotations
 from pn2plc.codegen import iec
 from pn2plc.codegen.library import net_runtime
 from pn2plc.codegen.plan import NetPlan, is_switched
-from pn2plc.codegen.scan import flag_declarations, run_length
+from pn2plc.codegen.scan import flag_declarations, run_length, timer_array, timer_element
 
 BOOL = iec.Elementary("BOOL")
 DINT = iec.Elementary("DINT")
@@ -70,12 +70,10 @@ class OopStyle:
         return first, {p: first for p, _d in plan.net.change_arcs[t]}
 
     def timer(self, plan: NetPlan, k: int) -> str:
-        return f"PN_TMR[{k}]"
+        return timer_element(k)
 
     def timer_variables(self, plan: NetPlan) -> list:
-        n_timed = len(plan.timer_index)
-        return [iec.Variable("PN_TMR", iec.Array(((1, n_timed),), iec.Derived("TON")), None,
-                             "one on-delay timer per timed transition")]
+        return timer_array(plan)
 
     def place_path(self, plan: NetPlan, p: int) -> str:
         return f"places[{p + 1}].MARKING"

@@ -37,7 +37,7 @@ PROGRAM_RESERVED = PROGRAM_INTERFACE + PROGRAM_INTERNAL
 
 
 def timer_name(k: int) -> str:
-    """The flat style's timer of the k-th timed transition (1-based): one TON each."""
+    """The portable flat style's timer of the k-th timed transition (1-based): one TON each."""
     return f"PN_TMR_{k}"
 
 
@@ -100,6 +100,7 @@ class NetPlan:
     namer: Namer = None
     pointers_in_body: bool = False  # pointer bindings are assignments of the program, not initialisers
     pointer_type: str = "POINTER TO"  # how a pointer pin is typed: POINTER TO (CODESYS) or REF_TO (ed. 3)
+    scalar_timers: bool = False  # flat style: PN_TMR_1, PN_TMR_2, ... instead of an ARRAY OF TON
 
     def groups(self, phase: str) -> list:
         members = self.phases[phase]
@@ -214,17 +215,20 @@ def _check_pin_uses(instance: str, call: str, bindings, requests, read: set) -> 
                           element=element)
 
 
-def plan_net(net, bounds=None, library=None, references: bool = False) -> NetPlan:
+def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
     """Decide names, interface and bindings for the coordination program of ``net``.
 
     Pointer bindings are CODESYS pointers (``ADR``, ``POINTER TO``) in the instance
-    initialisers, or with ``references`` IEC 61131-3 ed. 3 references (``REF``,
-    ``REF_TO``) that the program assigns every scan: matiec, the compiler of
-    Beremiz and OpenPLC, has no reference initialisers."""
+    initialisers. ``portable`` (the plcopen target) writes what IEC 61131-3 ed. 2
+    compilers such as matiec (Beremiz, OpenPLC) accept: ed. 3 references (``REF``,
+    ``REF_TO``) that the program assigns every scan, since matiec has no reference
+    initialisers, and one TON per timed transition, since it has no arrays of FB
+    instances."""
+    references = portable
     address_operator = "REF" if references else "ADR"
     library = library or {}
     instances_spec = dict(net.instances or {})
-    namer = Namer(PROGRAM_RESERVED + timer_names(net) + LIBRARY_NAMES)
+    namer = Namer(PROGRAM_RESERVED + (timer_names(net) if portable else ()) + LIBRARY_NAMES)
     prog = program_name(net)
     if namer.taken(prog):
         prog = prog + "_PRG"
@@ -419,7 +423,8 @@ def plan_net(net, bounds=None, library=None, references: bool = False) -> NetPla
         request_is_output=request_is_output, request_pins=request_pins, fault_index=fault_index,
         instances=instances, marking_type=mtype, marking_limit=limit, overflow_guard=guard, phases=phases,
         group_of=group_of, consumers=consumers, timer_index=timer_index, on_rise=on_rise, on_fall=on_fall,
-        namer=namer, pointers_in_body=references, pointer_type="REF_TO" if references else "POINTER TO")
+        namer=namer, pointers_in_body=references, pointer_type="REF_TO" if references else "POINTER TO",
+        scalar_timers=portable)
 
 
 def is_switched(net, p: int) -> bool:

@@ -11,6 +11,7 @@ a handful of flags plus the change detection of the inputs.
 
 from __future__ import annotations
 
+from pn2plc.codegen import iec
 from pn2plc.codegen.names import comment_text
 from pn2plc.codegen.plan import GROUP_SIZE, NetPlan
 from pn2plc.model import RISING, TIMED, UNCONTROLLABLE, format_duration
@@ -19,15 +20,28 @@ PHASE_NAMES = {"U": "uncontrollable", "T": "timed", "C": "controllable"}
 
 
 class Lines:
-    """ST text with 1-based line numbers, so the mapping can point into the body."""
+    """ST text with 1-based line numbers, so the mapping can point into the body.
+
+    Lines are joined into chunks as they come rather than kept as millions of
+    small strings: a 100k-transition body is 3 million lines, and that many live
+    objects cost memory and cache misses that made generation grow faster than
+    the net."""
+
+    CHUNK = 4096  # lines per joined chunk
 
     def __init__(self):
-        self.lines: list[str] = []
+        self._chunks: list[str] = []
+        self._pending: list[str] = []
+        self._count = 0
         self.depth = 0
 
     def __call__(self, text: str = "") -> int:
-        self.lines.append(("    " * self.depth + text) if text else "")
-        return len(self.lines)
+        self._pending.append(("    " * self.depth + text) if text else "")
+        if len(self._pending) == self.CHUNK:
+            self._chunks.append("\n".join(self._pending))
+            self._pending = []
+        self._count += 1
+        return self._count
 
     def comment(self, text: str) -> int:
         return self(f"(* {comment_text(text)} *)")
@@ -40,10 +54,10 @@ class Lines:
 
     @property
     def next_line(self) -> int:
-        return len(self.lines) + 1
+        return self._count + 1
 
     def text(self) -> str:
-        return "\n".join(self.lines)
+        return "\n".join(self._chunks + (["\n".join(self._pending)] if self._pending else []))
 
 
 def group_flag(phase: str, group: int) -> str:
@@ -235,6 +249,16 @@ def write_pointer_bindings(plan: NetPlan, instances, out: Lines) -> None:
         out(line)
 
 
+def timer_element(k: int) -> str:
+    return f"PN_TMR[{k}]"
+
+
+def timer_array(plan: NetPlan) -> list:
+    """One on-delay timer per timed transition, as an ARRAY OF TON."""
+    return [iec.Variable("PN_TMR", iec.Array(((1, len(plan.timer_index)),), iec.Derived("TON")), None,
+                         "one on-delay timer per timed transition")]
+
+
 def flag_declarations(plan: NetPlan) -> list:
     """(name, size, initial) of the candidate machinery shared by both styles."""
     out = []
@@ -277,4 +301,4 @@ def mark_statements(plan: NetPlan, targets, flag) -> list:
     return lines
 
 
-__all__ = ["Lines", "write_scan", "write_pointer_bindings", "flag_declarations", "run_length", "mark_statements", "PHASE_NAMES"]
+__all__ = ["Lines", "write_scan", "write_pointer_bindings", "timer_array", "timer_element", "flag_declarations", "run_length", "mark_statements", "PHASE_NAMES"]

@@ -79,8 +79,11 @@ def test_flat_interface_conventions():
     assert "AX1 : AXIS;" in text
     assert "IF start OR (DRV1.NSERVICES > 0) THEN" in text and "DRV1(REQ_RUN := start);" in text
     assert "deliver : BOOL;" in decl[1]  # VAR_OUTPUT block
-    assert "PN_TMR_1 : TON; (* on-delay of cool *)" in text  # no ARRAY OF TON: ed. 2 compilers lack it
-    assert m["transitions"]["cool"]["timer"] == "PN_TMR_1"
+    assert "PN_TMR : ARRAY[1..1] OF TON;" in text and m["transitions"]["cool"]["timer"] == "PN_TMR[1]"
+    portable = generate(net, target="plcopen", style="flat")  # no ARRAY OF TON: ed. 2 compilers lack it
+    xml = b"".join(portable.files.values()).decode()
+    assert re.search(r'<variable name="PN_TMR_1">\s*<type>\s*<derived name="TON" />', xml)
+    assert "OF TON" not in xml and portable.mapping["transitions"]["cool"]["timer"] == "PN_TMR_1"
     assert text.index("AX1 : AXIS;") < text.index("DRV1 : DRIVE")  # pointer targets are declared first
 
 

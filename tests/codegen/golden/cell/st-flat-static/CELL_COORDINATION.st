@@ -39,7 +39,7 @@ VAR
     PN_ANY_C : BOOL := TRUE;
     PN_CG_C : ARRAY[1..1] OF BOOL := [TRUE];
     PN_MEM : ARRAY[1..4] OF BOOL; (* value of each watched input in the previous scan *)
-    PN_TMR_1 : TON; (* on-delay of cool *)
+    PN_TMR : ARRAY[1..1] OF TON; (* one on-delay timer per timed transition *)
     PN_TIMING : ARRAY[1..1] OF BOOL; (* timer running *)
     PN_FAULT_PENDING : BOOL;
     PN_K : DINT;
@@ -146,9 +146,9 @@ IF PN_ANY_T THEN
         IF PN_CAND[3] OR PN_TIMING[1] THEN
             PN_CAND[3] := FALSE;
             PN_TIMING[1] := (M[3] >= 1);
-            PN_TMR_1(IN := PN_TIMING[1], PT := T#50ms);
-            IF PN_TMR_1.Q THEN
-                PN_TMR_1(IN := FALSE, PT := T#50ms);
+            PN_TMR[1](IN := PN_TIMING[1], PT := T#50ms);
+            IF PN_TMR[1].Q THEN
+                PN_TMR[1](IN := FALSE, PT := T#50ms);
                 PN_TIMING[1] := FALSE;
                 IF (M[1] > 2147483646) OR (M[6] > 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)

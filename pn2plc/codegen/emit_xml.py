@@ -19,7 +19,7 @@ import uuid
 from pn2plc.codegen import iec
 from pn2plc.errors import Pn2plcError
 from pn2plc.codegen.render import (datatype_view, interface_view, method_view, plain_text, pou_view,
-                                   property_view, render, xml_text)
+                                   property_view, render, xml_attr, xml_text)
 
 NS_CODESYS = "http://www.plcopen.org/xml/tc6_0200"
 NS_TC6 = "http://www.plcopen.org/xml/tc6_0201"
@@ -45,10 +45,13 @@ def object_id(*path: str) -> str:
 
 
 class _Texts:
-    """Code texts kept out of the template's indentation."""
+    """Code texts, and the XML of initial values, kept out of the template's
+    indentation: a large net's constant tables are arrays of 100,000 values that
+    the template would otherwise re-indent at every level of nesting."""
 
     def __init__(self):
         self.items: list[str] = []
+        self.blocks: list[str] = []
 
     def __call__(self, text):
         if text is None:
@@ -58,7 +61,17 @@ class _Texts:
         self.items.append(text)
         return f"\x00{len(self.items) - 1}\x00"
 
+    def block(self, xml: str) -> str:
+        """A token alone on its line; replaced by ``xml``, every line at the token's indentation."""
+        self.blocks.append(xml)
+        return f"\x01{len(self.blocks) - 1}\x01"
+
     def substitute(self, xml: str) -> str:
+        def block(m):
+            indent = m.group(1)
+            return indent + self.blocks[int(m.group(2))].replace("\n", "\n" + indent)
+
+        xml = re.sub("(?m)^([ \t]*)\x01(\\d+)\x01", block, xml)
         return re.sub("\x00(\\d+)\x00", lambda m: xml_text(self.items[int(m.group(1))]), xml)
 
 
@@ -75,7 +88,12 @@ def xml_type(t: iec.Type) -> dict:
     raise TypeError(t)
 
 
+_NESTED = re.compile(r"\([^()]*[,(\[]|\[")  # a comma or bracket inside parentheses, or an inner array
+
+
 def _split_top(text: str) -> list[str]:
+    if not _NESTED.search(text):  # items such as 3(0) or T#1s: commas separate them all
+        return [part.strip() for part in text.split(",") if part.strip()]
     parts, depth, cur = [], 0, ""
     for ch in text:
         if ch in "([":
@@ -115,11 +133,31 @@ def xml_value(text: str | None) -> dict | None:
     return {"kind": "simple", "text": text}
 
 
+def value_xml(v: dict) -> str:
+    """The TC6 XML of a value tree, at indentation 0."""
+    if v["kind"] == "simple":
+        return f'<simpleValue value="{xml_attr(v["text"])}" />'
+    lines = ["<arrayValue>" if v["kind"] == "array" else "<structValue>"]
+    for key, item in v["entries"]:
+        if v["kind"] == "array":
+            attribute = f' repetitionValue="{key}"' if key > 1 else ""
+        else:
+            attribute = f' member="{xml_attr(key)}"'
+        if item["kind"] == "simple" and v["kind"] == "array":
+            lines.append(f"  <value{attribute}>{value_xml(item)}</value>")
+        else:
+            lines.append(f"  <value{attribute}>")
+            lines.append("    " + value_xml(item).replace("\n", "\n    "))
+            lines.append("  </value>")
+    lines.append("</arrayValue>" if v["kind"] == "array" else "</structValue>")
+    return "\n".join(lines)
+
+
 def _vars(view_lists, texts) -> list:
     for vl in view_lists:
         for v in vl["variables"]:
             v["xtype"] = xml_type(v["type"])
-            v["xinitial"] = xml_value(v["initial"])
+            v["xinitial"] = texts.block(value_xml(xml_value(v["initial"]))) if v["initial"] is not None else None
             v["comment"] = texts(v["comment"]) if v["comment"] else None
     return view_lists
 

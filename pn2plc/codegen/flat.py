@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from pn2plc.codegen import iec
 from pn2plc.codegen.names import comment_text
-from pn2plc.codegen.plan import NetPlan, is_switched, timer_name
+from pn2plc.codegen.plan import NetPlan, timer_name
 from pn2plc.codegen.scan import flag_declarations, mark_statements, run_length, timer_array, timer_element
 
 BOOL = iec.Elementary("BOOL")
@@ -26,7 +26,7 @@ class FlatStyle:
         terms = []
         for p, w in plan.net.pre_arcs[t]:
             test = f"({self.marking(p)} >= {w})"
-            if is_switched(plan.net, p):
+            if p in plan.switched:
                 test = f"({test} OR NOT {plan.sources[plan.switch_source[p]].expr})"
             terms.append(test)
         return " AND ".join(terms) if terms else "TRUE"
@@ -54,7 +54,7 @@ class FlatStyle:
             for p, d in changes:
                 if d > 0:
                     guard.append(f"({self.marking(p)} > {plan.marking_limit - d})")
-                elif is_switched(net, p):
+                elif p in plan.switched:
                     guard.append(f"({self.marking(p)} < {-plan.marking_limit - d})")
         first = out.next_line
         if guard:

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from pn2plc.codegen import iec
 from pn2plc.codegen.library import net_runtime
-from pn2plc.codegen.plan import NetPlan, is_switched
+from pn2plc.codegen.plan import NetPlan
 from pn2plc.codegen.scan import flag_declarations, run_length, timer_array, timer_element
 
 BOOL = iec.Elementary("BOOL")
@@ -84,7 +84,7 @@ class OopStyle:
         arcs = []  # (transition, place, weight, kind) kind 1 enabling, 2 change, 3 gated enabling
         for t in range(len(net.transitions)):
             for p, w in net.pre_arcs[t]:
-                arcs.append((t, p, w, 3 if is_switched(net, p) else 1))
+                arcs.append((t, p, w, 3 if p in plan.switched else 1))
             for p, d in net.change_arcs[t]:
                 arcs.append((t, p, d, 2))
         links = [(p, t) for p, ts in enumerate(plan.consumers) for t in ts]

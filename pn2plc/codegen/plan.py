@@ -101,6 +101,7 @@ class NetPlan:
     pointers_in_body: bool = False  # pointer bindings are assignments of the program, not initialisers
     pointer_type: str = "POINTER TO"  # how a pointer pin is typed: POINTER TO (CODESYS) or REF_TO (ed. 3)
     scalar_timers: bool = False  # flat style: PN_TMR_1, PN_TMR_2, ... instead of an ARRAY OF TON
+    switched: frozenset = frozenset()  # indices of switchable monitor places
 
     def groups(self, phase: str) -> list:
         members = self.phases[phase]
@@ -424,7 +425,7 @@ def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
         instances=instances, marking_type=mtype, marking_limit=limit, overflow_guard=guard, phases=phases,
         group_of=group_of, consumers=consumers, timer_index=timer_index, on_rise=on_rise, on_fall=on_fall,
         namer=namer, pointers_in_body=references, pointer_type="REF_TO" if references else "POINTER TO",
-        scalar_timers=portable)
+        scalar_timers=portable, switched=frozenset(p for p in range(len(net.places)) if is_switched(net, p)))
 
 
 def is_switched(net, p: int) -> bool:

@@ -71,16 +71,17 @@ def any_flag(phase: str) -> str:
 def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
     """The body of the coordination program after the style's own preamble."""
     net = plan.net
-    tmap = mapping["transitions"]
-    pmap = mapping["places"]
+    # By index: the line records, looked up once (no hashing of names per firing).
+    transition_lines = [mapping["transitions"][t.name]["lines"] for t in net.transitions]
+    place_lines = [mapping["places"][p.name]["lines"] for p in net.places]
 
     def fired(t: int, extra=()):
         """Fire t, then the statements that follow a successful firing."""
         after = list(extra) + style.after_fire(plan, t)
         first, touched = style.fire(plan, t, out, after)
-        tmap[net.transitions[t].name]["lines"]["fire"] = first
+        transition_lines[t]["fire"] = first
         for p, line in touched.items():
-            pmap[net.places[p].name]["lines"].append(line)
+            place_lines[p].append(line)
 
     # --- 0. pulses of the previous scan ----------------------------------------
     if plan.fault_index:
@@ -143,7 +144,7 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
             for t in members:
                 tr = net.transitions[t]
                 out.comment(plan.arcs_comment(t))
-                entry = tmap[tr.name]["lines"]
+                entry = transition_lines[t]
                 cand = style.candidate(plan, t)
                 if tr.kind == TIMED:
                     k = plan.timer_index[t]

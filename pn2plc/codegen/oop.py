@@ -37,6 +37,7 @@ class OopStyle:
 
     def __init__(self, alloc: str = "static"):
         self.alloc = alloc
+        self._cached = None
 
     def candidate(self, plan: NetPlan, t: int) -> str:
         return f"PN_TRANSITIONS[{t + 1}].CANDIDATE"
@@ -80,6 +81,9 @@ class OopStyle:
 
     # --- arc tables ---------------------------------------------------------------
     def _tables(self, plan: NetPlan):
+        """(arcs, links) of the plan, built once (declarations and preamble both need them)."""
+        if self._cached is not None and self._cached[0] is plan:
+            return self._cached[1]
         net = plan.net
         arcs = []  # (transition, place, weight, kind) kind 1 enabling, 2 change, 3 gated enabling
         for t in range(len(net.transitions)):
@@ -88,6 +92,7 @@ class OopStyle:
             for p, d in net.change_arcs[t]:
                 arcs.append((t, p, d, 2))
         links = [(p, t) for p, ts in enumerate(plan.consumers) for t in ts]
+        self._cached = (plan, (arcs, links))
         return arcs, links
 
     def variables(self, plan: NetPlan) -> dict:

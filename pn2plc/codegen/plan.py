@@ -30,9 +30,9 @@ PROGRAM_INTERFACE = ("M", "places", "FAULT", "FAULT_COUNT", "OVERFLOW")
 # (a net may well have a signal K or a request READY); net names yield to both.
 PROGRAM_INTERNAL = ("PN_K", "PN_CAND", "PN_MEM", "PN_TMR", "PN_TIMING", "PN_FAULT_PENDING",
                     "PN_CG_U", "PN_CG_T", "PN_CG_C", "PN_ANY_U", "PN_ANY_T", "PN_ANY_C",
-                    "PN_TRANSITIONS", "PN_READY", "PN_LINKED_AT", "PN_ARCS", "PN_LINKS", "PN_PA", "PN_PL", "PN_ALLOC_FAULT",
-                    "PN_M_INIT", "PN_T_PHASE", "PN_T_GROUP", "PN_T_ARMED", "PN_ARC_T", "PN_ARC_P", "PN_ARC_W",
-                    "PN_ARC_KIND", "PN_LINK_P", "PN_LINK_T")
+                    "PN_TRANSITIONS", "PN_READY", "PN_LINKED_AT", "PN_ARCS", "PN_LINKS", "PN_PA", "PN_PL",
+                    "PN_ALLOC_FAULT", "PN_M_INIT", "PN_T_PHASE", "PN_T_GROUP", "PN_T_ARMED", "PN_ARC_T", "PN_ARC_P",
+                    "PN_ARC_W", "PN_ARC_KIND", "PN_LINK_P", "PN_LINK_T")
 PROGRAM_RESERVED = PROGRAM_INTERFACE + PROGRAM_INTERNAL
 
 
@@ -43,6 +43,8 @@ def timer_name(k: int) -> str:
 
 def timer_names(net) -> tuple:
     return tuple(timer_name(k) for k in range(1, len(net.indices_of_kind(TIMED)) + 1))
+
+
 # Names of the shipped library (POU and type names live in the project scope).
 LIBRARY_NAMES = ("PN_PLACE", "PN_TRANSITION", "PN_ARC", "PN_LINK", "PN_MARKING")
 
@@ -65,7 +67,6 @@ class InstancePlan:
     bindings: list  # [(input pin, value text)]
     pointers: dict = field(default_factory=dict)  # input pin -> IEC name of the instance it points to
     requests: list = field(default_factory=list)  # [(pin, request variable)]
-    events: list = field(default_factory=list)  # [pin]
     call: str = "event"  # event | always | never
     has_nservices: bool = True
     external: bool = True
@@ -225,8 +226,7 @@ def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
     ``REF_TO``) that the program assigns every scan, since matiec has no reference
     initialisers, and one TON per timed transition, since it has no arrays of FB
     instances."""
-    references = portable
-    address_operator = "REF" if references else "ADR"
+    address_operator = "REF" if portable else "ADR"
     library = library or {}
     instances_spec = dict(net.instances or {})
     namer = Namer(PROGRAM_RESERVED + (timer_names(net) if portable else ()) + LIBRARY_NAMES)
@@ -306,7 +306,6 @@ def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
 
     requests, request_is_output, request_pins = {}, {}, {}
     inst_requests: dict[str, list] = {k: [] for k in instances_spec}
-    inst_events: dict[str, list] = {k: [] for k in instances_spec}
     for i, t in enumerate(net.transitions):
         if t.kind != CONTROLLABLE:
             continue
@@ -323,14 +322,6 @@ def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
             inst_requests[path[0]].append((path[1], name))
         request_pins[i] = pins
         request_is_output[i] = not pins
-    for i, t in enumerate(net.transitions):
-        if t.kind == UNCONTROLLABLE:
-            src = sources[signal_source[i]]
-            if src.origin == "fb_output":
-                inst, pin = _split_path(src.original, instances_spec, "", "event")
-                if pin not in inst_events[inst]:
-                    inst_events[inst].append(pin)
-
     read_pins: dict[str, set] = {}  # instance -> FB outputs the net reads (upper case)
     for src in sources:
         if src.origin == "fb_output":
@@ -371,12 +362,12 @@ def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
                 raise Pn2plcError(f"parameter '{key}' does not give a valid FB input name", element=element)
             bindings.append((pin, text))
         _check_pin_uses(original, call, bindings, inst_requests[original], read_pins.get(original, set()))
-        in_initialiser = [(p, v) for p, v in bindings if not (references and p in pointers)]
+        in_initialiser = [(p, v) for p, v in bindings if not (portable and p in pointers)]
         initial = "(" + ", ".join(f"{p} := {v}" for p, v in in_initialiser) + ")" if in_initialiser else None
         outputs = (lib or {}).get("outputs")
         instances.append(InstancePlan(
             name=inst_names[original], original=original, type=fb_type, initial=initial, bindings=bindings,
-            pointers=pointers, requests=inst_requests[original], events=inst_events[original], call=call,
+            pointers=pointers, requests=inst_requests[original], call=call,
             has_nservices=("NSERVICES" in outputs) if outputs is not None else True,
             external=lib is None))
 
@@ -424,7 +415,7 @@ def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
         request_is_output=request_is_output, request_pins=request_pins, fault_index=fault_index,
         instances=instances, marking_type=mtype, marking_limit=limit, overflow_guard=guard, phases=phases,
         group_of=group_of, consumers=consumers, timer_index=timer_index, on_rise=on_rise, on_fall=on_fall,
-        namer=namer, pointers_in_body=references, pointer_type="REF_TO" if references else "POINTER TO",
+        namer=namer, pointers_in_body=portable, pointer_type="REF_TO" if portable else "POINTER TO",
         scalar_timers=portable, switched=frozenset(p for p in range(len(net.places)) if is_switched(net, p)))
 
 

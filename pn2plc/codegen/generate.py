@@ -19,7 +19,7 @@ input -> same bytes)::
                         controllable:   request (variable), request_is_output, drives [INST.PIN],
                                         guard? {origin: input|fb_output, path}
                         uncontrollable: edge, fault (FAULT[k]), signal {origin, path}
-                        timed:          delay_ms, timer (PN_TMR_k flat, PN_TMR[k] oop)}}
+                        timed:          delay_ms, timer (PN_TMR[k]; PN_TMR_k on the plcopen target)}}
     instances  {name: {name: IEC name, type, external, call: event|always|never, line}}
 
 A harness drives ``inputs`` by name, overwrites ``signal.path`` of FB-driven

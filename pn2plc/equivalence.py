@@ -169,14 +169,29 @@ def external_stubs(plan) -> dict[str, bytes]:
 
     interfaces = external_interfaces(plan)
     bases = stand_in_bases(interfaces)
+    by_type = {fb.type.upper(): fb for fb in interfaces}
+
+    def inherited(name: str) -> set:
+        """Pins a stand-in's base chain declares already (a derived FB may not redeclare them)."""
+        out: set = set()
+        base = bases.get(name.upper())
+        while base is not None:
+            fb = by_type.get(base.upper())
+            if fb is not None:
+                out |= set(fb.inputs) | set(fb.outputs)
+            base = bases.get(base.upper())
+        return out
+
     files = {}
     for fb in sorted(interfaces, key=lambda fb: fb.type):
         base = bases.get(fb.type.upper())
         lines = [STUB_HEADER + f"FUNCTION_BLOCK {fb.type}" + (f" EXTENDS {base}" if base else "")]
+        have = inherited(fb.type)
         for section, pins in (("VAR_INPUT", fb.inputs), ("VAR_OUTPUT", fb.outputs)):
-            if pins:
+            own = [pin for key, pin in pins.items() if key not in have]
+            if own:
                 lines.append(section)
-                lines += [f"    {pin.name} : {pin.concrete_type};" for pin in pins.values()]
+                lines += [f"    {pin.name} : {pin.concrete_type};" for pin in own]
                 lines.append("END_VAR")
         lines.append("END_FUNCTION_BLOCK\n")
         files[f"external_{fb.type}.st"] = "\n".join(lines).encode()

@@ -76,7 +76,8 @@ def external_interfaces(plan: NetPlan) -> list[FbInterface]:
     type_of = {inst.name: inst.type for inst in plan.instances}
     fired_by = {name: net.transitions[t].name for t, name in plan.requests.items()}
     read = output_uses(plan)
-    how = "assigned by the program every scan" if plan.pointers_in_body else "set by the initialiser"
+    how = "assigned by the program every scan" if plan.pointers_in_body else \
+        "set by the initialiser and re-assigned every scan"
     found: dict[str, FbInterface] = {}
     for inst in plan.instances:
         if not inst.external:
@@ -180,8 +181,16 @@ def stand_in_bases(interfaces: list[FbInterface]) -> dict[str, str]:
                 continue
             first, *others = pin.pointees
             for other in others:
-                if other.upper() in external and other.upper() not in bases and not _derives(first, other, bases):
-                    bases[other.upper()] = first
+                if _derives(other, first, bases):
+                    continue
+                root = other  # the top of other's chain takes first as its base
+                while root.upper() in bases:
+                    root = bases[root.upper()]
+                if root.upper() not in external or _derives(first, root, bases):
+                    raise Pn2plcError(f"FB type {fb.type}: stand-ins cannot give {first} and {other} a common "
+                                      f"base for pin {pin.name}; verify this net with the real FB types "
+                                      f"(extra_files)")
+                bases[root.upper()] = first
     return bases
 
 

@@ -99,7 +99,7 @@ class NetPlan:
     on_rise: dict  # source index -> [transition index] to mark when it rises
     on_fall: dict  # source index -> [transition index] to mark when it falls
     namer: Namer = None
-    pointers_in_body: bool = False  # pointer bindings are assignments of the program, not initialisers
+    pointers_in_body: bool = False  # pointer bindings only as assignments of the program, not in initialisers
     pointer_type: str = "POINTER TO"  # how a pointer pin is typed: POINTER TO (CODESYS) or REF_TO (ed. 3)
     scalar_timers: bool = False  # flat style: PN_TMR_1, PN_TMR_2, ... instead of an ARRAY OF TON
     switched: frozenset = frozenset()  # indices of switchable monitor places
@@ -360,6 +360,8 @@ def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
                 text = _literal(value, element)
             if not is_valid_identifier(pin):
                 raise Pn2plcError(f"parameter '{key}' does not give a valid FB input name", element=element)
+            if any(pin.upper() == bound.upper() for bound, _text in bindings):
+                raise Pn2plcError(f"parameter '{key}' sets the input {pin} a second time", element=element)
             bindings.append((pin, text))
         _check_pin_uses(original, call, bindings, inst_requests[original], read_pins.get(original, set()))
         in_initialiser = [(p, v) for p, v in bindings if not (portable and p in pointers)]

@@ -238,14 +238,16 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
 
 
 def write_pointer_bindings(plan: NetPlan, instances, out: Lines) -> None:
-    """Pointer bindings as assignments at the top of every scan (when they are not
-    initialisers): the same value each time, so a restart or online change cannot lose it."""
+    """Pointer bindings as assignments at the top of every scan: the same value each
+    time, so an online change that moves an instance cannot leave a pointer stale
+    (an initialiser runs only once)."""
     lines = [f"{inst.name}.{pin} := {value};" for inst in instances for pin, value in inst.bindings
              if pin in inst.pointers]
-    if not plan.pointers_in_body or not lines:
+    if not lines:
         return
-    out.comment("pointer bindings of the FB instances (assigned here: portable compilers lack "
-                "reference initialisers)")
+    why = "portable compilers lack reference initialisers" if plan.pointers_in_body else \
+        "an online change may move an instance"
+    out.comment(f"pointer bindings of the FB instances, every scan ({why})")
     for line in lines:
         out(line)
 

@@ -273,7 +273,10 @@ def f_ref(comp, e, ctx):
     if len(e.args) != 1 or e.args[0].output or not isinstance(e.args[0].value, (A.Name, A.Member, A.Index,
                                                                                  A.Deref)):
         raise ctx.err("REF takes one variable", e.pos)
-    lv = comp.lvalue(e.args[0].value, ctx)
+    root = e.args[0].value
+    while isinstance(root, (A.Member, A.Index)):  # an element of a constant is constant too
+        root = root.obj
+    lv = comp.lvalue(root, ctx)
     if getattr(lv, "const", False):
         raise ctx.err(f"REF of the constant '{lv.const}'", e.pos)
     code, t = f_adr(comp, e, ctx)

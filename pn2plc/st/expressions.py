@@ -85,11 +85,11 @@ class ExpressionsMixin:
                 return code
             raise ctx.err(f"cannot assign {src.name} to {dst.name}")
         if dk == "pointer" and isinstance(dst, T.RefToT):  # ed. 3: typed, set only by REF() or NULL
-            if sk == "void" or (isinstance(src, T.RefToT) and T.reference_compatible(src.base, dst.base)):
+            if sk == "null" or (isinstance(src, T.RefToT) and T.reference_compatible(src.base, dst.base)):
                 return code
             raise ctx.err(f"cannot assign {src.name} to {dst.name}")
         if dk == "pointer":
-            if sk == "pointer" or sk == "void":
+            if sk in ("pointer", "void", "null"):
                 return code
             if sk == "int" and code in ("0",) and not isinstance(dst, T.RefToT):
                 return "None"
@@ -441,7 +441,7 @@ class ExpressionsMixin:
             return self._as_value(r, ctx, e.pos)
         if r is None:
             if e.name.upper() == "NULL":  # ed. 3 reference literal; not a keyword, CODESYS code uses the name
-                return "None", T.VOID
+                return "None", T.NULL
             lv = self.unknown_name(e, ctx)
             return lv.get(), lv.type
         raise ctx.err(f"'{e.name}' is not a value", e.pos)

@@ -257,6 +257,14 @@ class VoidT(Type):
 VOID = VoidT()
 
 
+class NullT(Type):
+    """The type of ed. 3 NULL: assignable to a REF_TO or a pointer, nothing else."""
+    name, kind = "NULL", "null"
+
+
+NULL = NullT()
+
+
 class VarInfo:
     __slots__ = ("name", "type", "section", "decl", "owner", "constant", "pyname", "local", "value", "framed")
 

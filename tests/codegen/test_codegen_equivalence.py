@@ -231,8 +231,13 @@ def test_oop_relinks_after_an_online_change_and_keeps_the_marking(net_name):
                 rt.write(f"PN_TRANSITIONS[{t}].INPUTS", None)
                 rt.write(f"PN_TRANSITIONS[{t}].CHANGES", None)
             rt.write("PN_LINKED_AT", None)
+            if net_name == "cell":  # an FB's pointer binding, stale too
+                bound = rt.read("DRV1.PTAXIS")
+                rt.write("DRV1.PTAXIS", None)
             moved += 1
         want, got = reference.scan(row), emitted.scan(row)
+        if net_name == "cell" and k % 50 == 25:
+            assert rt.read("DRV1.PTAXIS") == bound is not None
         assert (got.marking, got.requests, got.faults, got.fault_count) == \
             (want.marking, want.requests, want.faults, want.fault_count), f"scan {k}"
     assert moved == 6 and any(m for m in want.marking)

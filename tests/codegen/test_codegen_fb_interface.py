@@ -44,7 +44,8 @@ def test_header_states_the_interface_and_how_to_call(target):
     pointer = "REF_TO" if target == "plcopen" else "POINTER TO"
     assert "External FB types: not generated; the project must provide them" in text
     assert "FUNCTION_BLOCK DRIVE (instances DRV1)" in text
-    how = "assigned by the program every scan" if target == "plcopen" else "set by the initialiser"
+    how = "assigned by the program every scan" if target == "plcopen" else \
+        "set by the initialiser and re-assigned every scan"
     assert f"VAR_INPUT PTAXIS : {pointer} AXIS - pointer to the bound instance, {how} (DRV1: AX1)" in text
     assert "VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0" in text or \
         "VAR_OUTPUT NSERVICES : INT - services running: while > 0" in text
@@ -173,3 +174,35 @@ def test_stand_ins_extend_the_first_type_of_a_shared_pointer_pin():
     stubs = external_stubs(project.plan)
     assert "FUNCTION_BLOCK BIG_TANK EXTENDS TANK" in stubs["external_BIG_TANK.st"].decode()
     assert verify_random(net, Options(target="plcopen", style="flat"), runs=2, scans=30).passed
+
+
+def test_stand_in_bases_follow_chains_and_do_not_redeclare_pins():
+    """FILLER points at TA and TB, MIXER at TC and TB; the tanks have request pins of
+    their own. Stand-ins: TB EXTENDS TA, TA EXTENDS TC, and TB does not redeclare REQ."""
+    from pn2plc.codegen.fb_interface import stand_in_bases
+    from pn2plc.equivalence import Options, verify_random
+
+    places = [Place("a", 1)]
+    transitions = [Transition(f"go{k}", pre={"a": 1}, post={"a": 1}, request=f"{name}.REQ")
+                   for k, name in enumerate(("SA", "SB", "SC", "F1", "F2", "M1", "M2"))]
+    net = PetriNet("chain", places, transitions, instances={
+        "SA": {"type": "TA"}, "SB": {"type": "TB"}, "SC": {"type": "TC"},
+        "F1": {"type": "FILLER", "tank": "SA"}, "F2": {"type": "FILLER", "tank": "SB"},
+        "M1": {"type": "MIXER", "tank": "SC"}, "M2": {"type": "MIXER", "tank": "SB"}})
+    for target in ("st", "plcopen"):
+        project = generate(net, target=target, style="flat")
+        assert stand_in_bases(external_interfaces(project.plan)) == {"TB": "TA", "TA": "TC"}
+        stub = external_stubs(project.plan)["external_TB.st"].decode()
+        assert "EXTENDS TA" in stub and "REQ" not in stub
+        assert verify_random(net, Options(target=target, style="flat"), runs=2, scans=20).passed
+
+
+def test_a_second_binding_of_one_input_is_a_located_error():
+    from pn2plc.errors import Pn2plcError
+
+    for spec in ({"type": "VALVE", "speed": 1, "SPEED": 2}, {"type": "VALVE", "tank": "S", "Tank": "S"}):
+        net = PetriNet("dup", [Place("a", 1)], [Transition("t", pre={"a": 1})],
+                       instances={"S": {"type": "TANK"}, "V": spec})
+        with pytest.raises(Pn2plcError, match="a second time") as e:
+            generate(net, target="st", style="flat")
+        assert e.value.element == "instance 'V'"

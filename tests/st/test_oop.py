@@ -145,11 +145,14 @@ END_PROGRAM"""
     ("r := REF(c);", "REF of the constant 'C'"),
     ("r := REF(x + 1);", "REF takes one variable"),
     ("f := REF(s);", "cannot assign REF_TO SILO to REF_TO PUMP"),
+    ("r := REF(ca[2]);", "REF of the constant 'CA'"),
+    ("r := F0();", "cannot assign"),
 ])
 def test_ed3_references_refuse_what_the_standard_refuses(body, msg):
     src = ("FUNCTION_BLOCK SILO END_FUNCTION_BLOCK FUNCTION_BLOCK PUMP END_FUNCTION_BLOCK "
+           "FUNCTION F0 VAR_INPUT a : INT; END_VAR END_FUNCTION "
            f"PROGRAM MAIN VAR r : REF_TO INT; x : INT; y : REAL; s : SILO; f : REF_TO PUMP; END_VAR "
-           f"VAR CONSTANT c : INT := 1; END_VAR {body} END_PROGRAM")
+           f"VAR CONSTANT c : INT := 1; ca : ARRAY[1..2] OF INT := [1, 2]; END_VAR {body} END_PROGRAM")
     with pytest.raises(StError) as ei:
         run(src)
     assert msg in str(ei.value)

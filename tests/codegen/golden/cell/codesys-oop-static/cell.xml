@@ -1350,7 +1350,8 @@ END_VAR</xhtml>
    External FB types: not generated; the project must provide them with at least these pins.
      FUNCTION_BLOCK DRIVE (instances DRV1)
        VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
-       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance, set by the initialiser (DRV1: AX1)
+       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance, set by the initialiser and re-assigned
+           every scan (DRV1: AX1)
        VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
        VAR_OUTPUT RUNOK : BOOL - completion: fires its transition (finish: rising edge)
        VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0 the program keeps calling the FB
@@ -1360,7 +1361,9 @@ END_VAR</xhtml>
         </interface>
         <body>
           <ST>
-            <xhtml xmlns="http://www.w3.org/1999/xhtml">(* first scan: the initial marking *)
+            <xhtml xmlns="http://www.w3.org/1999/xhtml">(* pointer bindings of the FB instances, every scan (an online change may move an instance) *)
+DRV1.PTAXIS := ADR(AX1);
+(* first scan: the initial marking *)
 IF NOT PN_READY THEN
     PN_READY := TRUE;
     FOR PN_K := 1 TO 6 DO
@@ -1548,7 +1551,8 @@ END_IF;</xhtml>
    External FB types: not generated; the project must provide them with at least these pins.
      FUNCTION_BLOCK DRIVE (instances DRV1)
        VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
-       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance, set by the initialiser (DRV1: AX1)
+       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance, set by the initialiser and re-assigned
+           every scan (DRV1: AX1)
        VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
        VAR_OUTPUT RUNOK : BOOL - completion: fires its transition (finish: rising edge)
        VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0 the program keeps calling the FB

@@ -277,7 +277,7 @@
         </interface>
         <body>
           <ST>
-            <p xmlns="http://www.w3.org/1999/xhtml">(* pointer bindings of the FB instances (assigned here: portable compilers lack reference initialisers) *)
+            <p xmlns="http://www.w3.org/1999/xhtml">(* pointer bindings of the FB instances, every scan (portable compilers lack reference initialisers) *)
 DRV1.PTAXIS := REF(AX1);
 (* 0. FAULT flags are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN

@@ -8,7 +8,8 @@
    External FB types: not generated; the project must provide them with at least these pins.
      FUNCTION_BLOCK DRIVE (instances DRV1)
        VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
-       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance, set by the initialiser (DRV1: AX1)
+       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance, set by the initialiser and re-assigned
+           every scan (DRV1: AX1)
        VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
        VAR_OUTPUT RUNOK : BOOL - completion: fires its transition (finish: rising edge)
        VAR_OUTPUT NSERVICES : INT - services running: while > 0 the program keeps calling the FB
@@ -60,6 +61,8 @@ VAR CONSTANT
     PN_LINK_P : ARRAY[1..6] OF DINT := [1, 2(3), 4, 5, 6];
     PN_LINK_T : ARRAY[1..6] OF DINT := [1, 3, 5, 4, 2(1)];
 END_VAR
+(* pointer bindings of the FB instances, every scan (an online change may move an instance) *)
+DRV1.PTAXIS := ADR(AX1);
 (* alloc dynamic: needs 'Use dynamic memory allocation' (heap size) in the application properties; __NEW is a CODESYS extension. The lists are built once: an online change that moves the program's data needs a reset. *)
 (* first scan: the initial marking *)
 IF NOT PN_READY THEN

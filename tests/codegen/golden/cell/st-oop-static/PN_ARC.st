@@ -8,7 +8,8 @@
    External FB types: not generated; the project must provide them with at least these pins.
      FUNCTION_BLOCK DRIVE (instances DRV1)
        VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
-       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance, set by the initialiser (DRV1: AX1)
+       VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance, set by the initialiser and re-assigned
+           every scan (DRV1: AX1)
        VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
        VAR_OUTPUT RUNOK : BOOL - completion: fires its transition (finish: rising edge)
        VAR_OUTPUT NSERVICES : INT - services running: while > 0 the program keeps calling the FB

@@ -6872,7 +6872,20 @@ END_VAR</xhtml>
         </interface>
         <body>
           <ST>
-            <xhtml xmlns="http://www.w3.org/1999/xhtml">(* first scan: the initial marking *)
+            <xhtml xmlns="http://www.w3.org/1999/xhtml">(* pointer bindings of the FB instances, every scan (an online change may move an instance) *)
+FIL1.PTSILO := ADR(S1);
+EMP1.PTSILO := ADR(S1);
+FIL2.PTSILO := ADR(S2);
+EMP2.PTSILO := ADR(S2);
+HEA2.PTSILO := ADR(S2);
+FIL3.PTSILO := ADR(S3);
+EMP3.PTSILO := ADR(S3);
+MIX3.PTSILO := ADR(S3);
+FIL4.PTSILO := ADR(S4);
+EMP4.PTSILO := ADR(S4);
+MIX4.PTSILO := ADR(S4);
+HEA4.PTSILO := ADR(S4);
+(* first scan: the initial marking *)
 IF NOT PN_READY THEN
     PN_READY := TRUE;
     FOR PN_K := 1 TO 26 DO

@@ -406,7 +406,7 @@
         </interface>
         <body>
           <ST>
-            <p xmlns="http://www.w3.org/1999/xhtml">(* pointer bindings of the FB instances (assigned here: portable compilers lack reference initialisers) *)
+            <p xmlns="http://www.w3.org/1999/xhtml">(* pointer bindings of the FB instances, every scan (portable compilers lack reference initialisers) *)
 FIL1.PTSILO := REF(S1);
 EMP1.PTSILO := REF(S1);
 FIL2.PTSILO := REF(S2);

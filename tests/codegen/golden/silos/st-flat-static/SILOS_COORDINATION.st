@@ -51,6 +51,19 @@ VAR
     PN_FAULT_PENDING : BOOL;
     PN_K : DINT;
 END_VAR
+(* pointer bindings of the FB instances, every scan (an online change may move an instance) *)
+FIL1.PTSILO := ADR(S1);
+EMP1.PTSILO := ADR(S1);
+FIL2.PTSILO := ADR(S2);
+EMP2.PTSILO := ADR(S2);
+HEA2.PTSILO := ADR(S2);
+FIL3.PTSILO := ADR(S3);
+EMP3.PTSILO := ADR(S3);
+MIX3.PTSILO := ADR(S3);
+FIL4.PTSILO := ADR(S4);
+EMP4.PTSILO := ADR(S4);
+MIX4.PTSILO := ADR(S4);
+HEA4.PTSILO := ADR(S4);
 (* 0. FAULT flags are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;

@@ -67,6 +67,19 @@ VAR CONSTANT
     PN_LINK_P : ARRAY[1..16] OF DINT := [1, 3, 6, 7, 9, 11, 13, 15, 17, 20, 21, 23, 2(25), 2(26)];
     PN_LINK_T : ARRAY[1..16] OF DINT := [1, 2, 2(3), 4, 5, 6, 7, 8, 2(9), 10, 2, 8, 4, 9];
 END_VAR
+(* pointer bindings of the FB instances, every scan (an online change may move an instance) *)
+FIL1.PTSILO := ADR(S1);
+EMP1.PTSILO := ADR(S1);
+FIL2.PTSILO := ADR(S2);
+EMP2.PTSILO := ADR(S2);
+HEA2.PTSILO := ADR(S2);
+FIL3.PTSILO := ADR(S3);
+EMP3.PTSILO := ADR(S3);
+MIX3.PTSILO := ADR(S3);
+FIL4.PTSILO := ADR(S4);
+EMP4.PTSILO := ADR(S4);
+MIX4.PTSILO := ADR(S4);
+HEA4.PTSILO := ADR(S4);
 (* alloc dynamic: needs 'Use dynamic memory allocation' (heap size) in the application properties; __NEW is a CODESYS extension. The lists are built once: an online change that moves the program's data needs a reset. *)
 (* first scan: the initial marking *)
 IF NOT PN_READY THEN

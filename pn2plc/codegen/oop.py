@@ -57,17 +57,12 @@ class OopStyle:
         return [f"PN_TRANSITIONS[{t + 1}].markCandidate();"]
 
     def fire(self, plan: NetPlan, t: int, out, after) -> tuple:
-        first = out(f"IF PN_TRANSITIONS[{t + 1}].fire() THEN")
-        out.indent()
-        for line in after:
-            out(line)
-        out.dedent()
-        out("ELSE")
-        out.indent()
-        out("OVERFLOW := TRUE;  (* refused: a marking would overflow *)")
-        out("FAULT_COUNT := FAULT_COUNT + 1;")
-        out.dedent()
-        out("END_IF;")
+        with out.block(f"IF PN_TRANSITIONS[{t + 1}].fire() THEN") as first:
+            for line in after:
+                out(line)
+            out.otherwise()
+            out("OVERFLOW := TRUE;  (* refused: a marking would overflow *)")
+            out("FAULT_COUNT := FAULT_COUNT + 1;")
         return first, {p: first for p, _d in plan.net.change_arcs[t]}
 
     def timer(self, plan: NetPlan, k: int) -> str:
@@ -150,87 +145,69 @@ class OopStyle:
     def preamble(self, plan: NetPlan, out) -> None:
         """First scan: the initial marking. First scan and after an online change that
         moved the program's data (static alloc): link places and transitions."""
-        net = plan.net
-        arcs, links = self._tables(plan)
-        plain = [a for a in arcs if a[3] != 3]
-        gated = [a for a in arcs if a[3] == 3]
         static = self.alloc == "static"
         if not static:
             out.comment("alloc dynamic: needs 'Use dynamic memory allocation' (heap size) in the "
                         "application properties; __NEW is a CODESYS extension. The lists are built once: "
                         "an online change that moves the program's data needs a reset.")
         out.comment("first scan: the initial marking")
-        out("IF NOT PN_READY THEN")
-        out.indent()
-        out("PN_READY := TRUE;")
-        if net.places:
-            out(f"FOR PN_K := 1 TO {len(net.places)} DO")
-            out.indent()
-            out(f"places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := {plan.marking_limit});")
-            out.dedent()
-            out("END_FOR;")
+        with out.block("IF NOT PN_READY THEN"):
+            out("PN_READY := TRUE;")
+            if plan.net.places:
+                with out.block(f"FOR PN_K := 1 TO {len(plan.net.places)} DO", "END_FOR;"):
+                    out(f"places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], "
+                        f"MAX_MARKING := {plan.marking_limit});")
+            if not static:
+                out.comment("link places and transitions from the constant tables")
+                self._link(plan, out)
         if static:
-            out.dedent()
-            out("END_IF;")
             out.comment("first scan, and after an online change moved the program's data (its pointers would be "
                         "stale): link places and transitions from the constant tables; markings are kept")
-            out("IF PN_LINKED_AT <> ADR(PN_TRANSITIONS[1]) THEN")
-            out.indent()
-            out("PN_LINKED_AT := ADR(PN_TRANSITIONS[1]);")
-            # every transition is re-evaluated once: candidate flags are only ever conservative
-            for name, size, _init in flag_declarations(plan):
-                if size is None:
-                    out(f"{name} := TRUE;")
-                elif size == 1:
-                    out(f"{name}[1] := TRUE;")
-                else:
-                    out(f"FOR PN_K := 1 TO {size} DO")
-                    out.indent()
-                    out(f"{name}[PN_K] := TRUE;")
-                    out.dedent()
-                    out("END_FOR;")
+            with out.block("IF PN_LINKED_AT <> ADR(PN_TRANSITIONS[1]) THEN"):
+                out("PN_LINKED_AT := ADR(PN_TRANSITIONS[1]);")
+                # every transition is re-evaluated once: candidate flags are only ever conservative
+                for name, size, _init in flag_declarations(plan):
+                    if size is None:
+                        out(f"{name} := TRUE;")
+                    elif size == 1:
+                        out(f"{name}[1] := TRUE;")
+                    else:
+                        with out.block(f"FOR PN_K := 1 TO {size} DO", "END_FOR;"):
+                            out(f"{name}[PN_K] := TRUE;")
+                self._link(plan, out)
         else:
-            out.comment("link places and transitions from the constant tables")
+            with out.block("IF PN_ALLOC_FAULT THEN"):
+                out("RETURN;  (* the net could not be built: no scan runs *)")
+
+    def _link(self, plan: NetPlan, out) -> None:
+        """Build the arc lists of the transitions and the consumer lists of the places."""
+        net = plan.net
+        arcs, links = self._tables(plan)
+        plain = [a for a in arcs if a[3] != 3]
+        gated = [a for a in arcs if a[3] == 3]
+        static = self.alloc == "static"
         if links:
-            out(f"FOR PN_K := 1 TO {len(net.places)} DO")
-            out.indent()
-            out("places[PN_K].clearConsumers();")
-            out.dedent()
-            out("END_FOR;")
+            with out.block(f"FOR PN_K := 1 TO {len(net.places)} DO", "END_FOR;"):
+                out("places[PN_K].clearConsumers();")
         if net.transitions:
-            out(f"FOR PN_K := 1 TO {len(net.transitions)} DO")
-            out.indent()
-            out("CASE PN_T_PHASE[PN_K] OF")
-            for phase, code in PHASE_CODE.items():
-                if plan.phases[phase]:
-                    out(f"{code}: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_{phase}[PN_T_GROUP[PN_K]]), "
-                        f"PHASE_FLAG := ADR(PN_ANY_{phase}), ARMED := PN_T_ARMED[PN_K]);")
-            out("END_CASE;")
-            out.dedent()
-            out("END_FOR;")
-
-        def node(kind_expr: str, index_expr: str, var: str) -> str:
-            return f"ADR({kind_expr}[{index_expr}])" if static else var
-
+            with out.block(f"FOR PN_K := 1 TO {len(net.transitions)} DO", "END_FOR;"):
+                out("CASE PN_T_PHASE[PN_K] OF")
+                for phase, code in PHASE_CODE.items():
+                    if plan.phases[phase]:
+                        out(f"{code}: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_{phase}"
+                            f"[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_{phase}), ARMED := PN_T_ARMED[PN_K]);")
+                out("END_CASE;")
         if plain:
-            out(f"FOR PN_K := 1 TO {len(plain)} DO")
-            out.indent()
-            if not static:
-                _allocate_arc(out)
-            parc = node("PN_ARCS", "PN_K", "PN_PA")
-            out("IF PN_ARC_KIND[PN_K] = 1 THEN")
-            out.indent()
-            out(f"PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := {parc}, PPLACE := ADR(places[PN_ARC_P[PN_K]]), "
-                f"WEIGHT := PN_ARC_W[PN_K], PGATE := 0);")
-            out.dedent()
-            out("ELSE")
-            out.indent()
-            out(f"PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := {parc}, PPLACE := ADR(places[PN_ARC_P[PN_K]]), "
-                f"DELTA := PN_ARC_W[PN_K]);")
-            out.dedent()
-            out("END_IF;")
-            out.dedent()
-            out("END_FOR;")
+            with out.block(f"FOR PN_K := 1 TO {len(plain)} DO", "END_FOR;"):
+                if not static:
+                    _allocate(out, "PN_PA", "PN_ARC")
+                parc = "ADR(PN_ARCS[PN_K])" if static else "PN_PA"
+                with out.block("IF PN_ARC_KIND[PN_K] = 1 THEN"):
+                    out(f"PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := {parc}, "
+                        f"PPLACE := ADR(places[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);")
+                    out.otherwise()
+                    out(f"PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := {parc}, "
+                        f"PPLACE := ADR(places[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);")
         for k, (t, p, w, _kind) in enumerate(gated, start=len(plain) + 1):
             switch = plan.sources[plan.switch_source[p]].expr
             out.comment(f"{net.transitions[t].name}: arc from switchable monitor {net.places[p].name}, "
@@ -238,41 +215,22 @@ class OopStyle:
             if static:
                 parc = f"ADR(PN_ARCS[{k}])"
             else:
-                _allocate_arc(out)
+                _allocate(out, "PN_PA", "PN_ARC")
                 parc = "PN_PA"
             out(f"PN_TRANSITIONS[{t + 1}].update(PARC := {parc}, PPLACE := ADR(places[{p + 1}]), WEIGHT := {w}, "
                 f"PGATE := ADR({switch}));")
         if links:
-            out(f"FOR PN_K := 1 TO {len(links)} DO")
-            out.indent()
-            if not static:
-                out("PN_PL := __NEW(PN_LINK);")
-                out("IF PN_PL = 0 THEN")
-                out.indent()
-                out("PN_ALLOC_FAULT := TRUE;")
-                out("RETURN;")
-                out.dedent()
-                out("END_IF;")
-            plink = "ADR(PN_LINKS[PN_K])" if static else "PN_PL"
-            out(f"places[PN_LINK_P[PN_K]].setArcs(PLINK := {plink}, PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));")
-            out.dedent()
-            out("END_FOR;")
-        out.dedent()
-        out("END_IF;")
-        if not static:
-            out("IF PN_ALLOC_FAULT THEN")
-            out.indent()
-            out("RETURN;  (* the net could not be built: no scan runs *)")
-            out.dedent()
-            out("END_IF;")
+            with out.block(f"FOR PN_K := 1 TO {len(links)} DO", "END_FOR;"):
+                if not static:
+                    _allocate(out, "PN_PL", "PN_LINK")
+                plink = "ADR(PN_LINKS[PN_K])" if static else "PN_PL"
+                out(f"places[PN_LINK_P[PN_K]].setArcs(PLINK := {plink}, "
+                    f"PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));")
 
 
-def _allocate_arc(out) -> None:
-    """``PN_PA := __NEW(PN_ARC)``, leaving the link step with PN_ALLOC_FAULT when the heap is full."""
-    out("PN_PA := __NEW(PN_ARC);")
-    out("IF PN_PA = 0 THEN")
-    out.indent()
-    out("PN_ALLOC_FAULT := TRUE;")
-    out("RETURN;")
-    out.dedent()
-    out("END_IF;")
+def _allocate(out, pointer: str, node_type: str) -> None:
+    """``pointer := __NEW(node_type)``, leaving the link step with PN_ALLOC_FAULT when the heap is full."""
+    out(f"{pointer} := __NEW({node_type});")
+    with out.block(f"IF {pointer} = 0 THEN"):
+        out("PN_ALLOC_FAULT := TRUE;")
+        out("RETURN;")

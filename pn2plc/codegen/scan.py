@@ -11,6 +11,9 @@ a handful of flags plus the change detection of the inputs.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
+
 from pn2plc.codegen import iec
 from pn2plc.codegen.names import comment_text
 from pn2plc.codegen.plan import GROUP_SIZE, NetPlan
@@ -49,6 +52,22 @@ class Lines:
     def indent(self):
         self.depth += 1
 
+    @contextmanager
+    def block(self, opening: str, closing: str = "END_IF;") -> Iterator[int]:
+        """``opening``, the statements written inside the ``with`` one level in, then
+        ``closing``; yields the opening's line number."""
+        line = self(opening)
+        self.indent()
+        yield line
+        self.dedent()
+        self(closing)
+
+    def otherwise(self, text: str = "ELSE") -> None:
+        """``ELSE`` (or ``ELSIF ...``) inside a block."""
+        self.dedent()
+        self(text)
+        self.indent()
+
     def dedent(self):
         self.depth -= 1
 
@@ -86,16 +105,10 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
     # --- 0. pulses of the previous scan ----------------------------------------
     if plan.fault_index:
         out.comment("0. FAULT flags are TRUE for one scan only")
-        out("IF PN_FAULT_PENDING THEN")
-        out.indent()
-        out("PN_FAULT_PENDING := FALSE;")
-        out(f"FOR PN_K := 1 TO {len(plan.fault_index)} DO")
-        out.indent()
-        out("FAULT[PN_K] := FALSE;")
-        out.dedent()
-        out("END_FOR;")
-        out.dedent()
-        out("END_IF;")
+        with out.block("IF PN_FAULT_PENDING THEN"):
+            out("PN_FAULT_PENDING := FALSE;")
+            with out.block(f"FOR PN_K := 1 TO {len(plan.fault_index)} DO", "END_FOR;"):
+                out("FAULT[PN_K] := FALSE;")
 
     # --- 1. events: change detection of every BOOL the net reads -----------------
     watched = [s for s in range(len(plan.sources)) if plan.on_rise.get(s) or plan.on_fall.get(s)]
@@ -104,25 +117,17 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
     for start in range(0, len(watched), GROUP_SIZE):
         chunk = watched[start:start + GROUP_SIZE]
         cond = " OR ".join(f"({plan.sources[s].expr} <> PN_MEM[{mapping['_mem'][s]}])" for s in chunk)
-        out(f"IF {cond} THEN")
-        out.indent()
-        for s in chunk:
-            src = plan.sources[s]
-            mem = f"PN_MEM[{mapping['_mem'][s]}]"
-            out(f"IF {src.expr} <> {mem} THEN")
-            out.indent()
-            out(f"{mem} := {src.expr};")
-            for condition, targets in ((src.expr, plan.on_rise.get(s)), (f"NOT {src.expr}", plan.on_fall.get(s))):
-                if targets:  # the transitions this edge may fire or release
-                    out(f"IF {condition} THEN")
-                    out.indent()
-                    style.mark(plan, targets, out)
-                    out.dedent()
-                    out("END_IF;")
-            out.dedent()
-            out("END_IF;")
-        out.dedent()
-        out("END_IF;")
+        with out.block(f"IF {cond} THEN"):
+            for s in chunk:
+                src = plan.sources[s]
+                mem = f"PN_MEM[{mapping['_mem'][s]}]"
+                with out.block(f"IF {src.expr} <> {mem} THEN"):
+                    out(f"{mem} := {src.expr};")
+                    for condition, targets in ((src.expr, plan.on_rise.get(s)),
+                                               (f"NOT {src.expr}", plan.on_fall.get(s))):
+                        if targets:  # the transitions this edge may fire or release
+                            with out.block(f"IF {condition} THEN"):
+                                style.mark(plan, targets, out)
 
     # --- 2..4. the three phases ----------------------------------------------------
     headings = {"U": "2. uncontrollable phase: triggered and enabled fires; a rising edge that "
@@ -134,83 +139,14 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
         if not groups:
             continue
         out.comment(headings[phase])
-        out(f"IF {any_flag(phase)} THEN")
-        out.indent()
-        out(f"{any_flag(phase)} := FALSE;")
-        for g, members in enumerate(groups, start=1):
-            out(f"IF {group_flag(phase, g)} THEN")
-            out.indent()
-            out(f"{group_flag(phase, g)} := FALSE;")
-            for t in members:
-                tr = net.transitions[t]
-                out.comment(plan.arcs_comment(t))
-                entry = transition_lines[t]
-                cand = style.candidate(plan, t)
-                if tr.kind == TIMED:
-                    k = plan.timer_index[t]
-                    pt = format_duration(tr.delay_ms)
-                    entry["evaluate"] = out(f"IF {cand} OR PN_TIMING[{k}] THEN")
-                    out.indent()
-                    out(f"{cand} := FALSE;")
-                    out(f"PN_TIMING[{k}] := {style.enabled(plan, t)};")
-                    timer = style.timer(plan, k)
-                    out(f"{timer}(IN := PN_TIMING[{k}], PT := {pt});")
-                    out(f"IF {timer}.Q THEN")
-                    out.indent()
-                    out(f"{timer}(IN := FALSE, PT := {pt});")
-                    out(f"PN_TIMING[{k}] := FALSE;")
-                    fired(t)
-                    out.dedent()
-                    out("END_IF;")
-                    out(f"IF PN_TIMING[{k}] THEN")
-                    out.indent()
-                    out(f"{group_flag(phase, g)} := TRUE;")
-                    out(f"{any_flag(phase)} := TRUE;")
-                    out.dedent()
-                    out("END_IF;")
-                    out.dedent()
-                    out("END_IF;")
-                    continue
-                entry["evaluate"] = out(f"IF {cand} THEN")
-                out.indent()
-                out(f"{cand} := FALSE;")
-                if tr.kind == UNCONTROLLABLE and tr.edge == RISING:
-                    out(f"IF {style.enabled(plan, t)} THEN")
-                    out.indent()
-                    fired(t)
-                    out.dedent()
-                    out("ELSE")
-                    out.indent()
-                    f = plan.fault_index[t]
-                    entry["fault"] = out(f"FAULT[{f}] := TRUE;")
-                    out("FAULT_COUNT := FAULT_COUNT + 1;")
-                    out("PN_FAULT_PENDING := TRUE;")
-                    out.dedent()
-                    out("END_IF;")
-                elif tr.kind == UNCONTROLLABLE:  # level
-                    sig = plan.sources[plan.signal_source[t]].expr
-                    out(f"IF {sig} AND {style.enabled(plan, t)} THEN")
-                    out.indent()
-                    fired(t)
-                    out.dedent()
-                    out("END_IF;")
-                else:  # controllable
-                    req = plan.requests[t]
-                    out(f"{req} := FALSE;")
-                    cond = style.enabled(plan, t)
-                    if t in plan.guard_source:
-                        cond = f"{plan.sources[plan.guard_source[t]].expr} AND {cond}"
-                    out(f"IF {cond} THEN")
-                    out.indent()
-                    fired(t, extra=[f"{req} := TRUE;"])
-                    out.dedent()
-                    out("END_IF;")
-                out.dedent()
-                out("END_IF;")
-            out.dedent()
-            out("END_IF;")
-        out.dedent()
-        out("END_IF;")
+        with out.block(f"IF {any_flag(phase)} THEN"):
+            out(f"{any_flag(phase)} := FALSE;")
+            for g, members in enumerate(groups, start=1):
+                with out.block(f"IF {group_flag(phase, g)} THEN"):
+                    out(f"{group_flag(phase, g)} := FALSE;")
+                    for t in members:
+                        out.comment(plan.arcs_comment(t))
+                        write_transition(plan, style, out, t, phase, g, transition_lines[t], fired)
 
     # --- 5. event-based FB calls ------------------------------------------------------
     calls = [i for i in plan.instances if i.call != "never"]
@@ -226,15 +162,54 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
         if inst.call == "always" or not inst.requests:
             line_info["line"] = out(call)
             continue
-        terms = [r for _p, r in inst.requests]
-        terms = list(dict.fromkeys(terms))
+        terms = list(dict.fromkeys(r for _p, r in inst.requests))
         if inst.has_nservices:
             terms.append(f"({inst.name}.NSERVICES > 0)")
-        out(f"IF {' OR '.join(terms)} THEN")
-        out.indent()
-        line_info["line"] = out(call)
-        out.dedent()
-        out("END_IF;")
+        with out.block(f"IF {' OR '.join(terms)} THEN"):
+            line_info["line"] = out(call)
+
+
+def write_transition(plan: NetPlan, style, out: Lines, t: int, phase: str, g: int, entry: dict, fired) -> None:
+    """Evaluate one candidate transition of its phase; ``entry`` records the lines."""
+    tr = plan.net.transitions[t]
+    cand = style.candidate(plan, t)
+    if tr.kind == TIMED:
+        k = plan.timer_index[t]
+        pt = format_duration(tr.delay_ms)
+        timer = style.timer(plan, k)
+        with out.block(f"IF {cand} OR PN_TIMING[{k}] THEN") as entry["evaluate"]:
+            out(f"{cand} := FALSE;")
+            out(f"PN_TIMING[{k}] := {style.enabled(plan, t)};")
+            out(f"{timer}(IN := PN_TIMING[{k}], PT := {pt});")
+            with out.block(f"IF {timer}.Q THEN"):
+                out(f"{timer}(IN := FALSE, PT := {pt});")
+                out(f"PN_TIMING[{k}] := FALSE;")
+                fired(t)
+            with out.block(f"IF PN_TIMING[{k}] THEN"):  # still running: evaluate again next scan
+                out(f"{group_flag(phase, g)} := TRUE;")
+                out(f"{any_flag(phase)} := TRUE;")
+        return
+    with out.block(f"IF {cand} THEN") as entry["evaluate"]:
+        out(f"{cand} := FALSE;")
+        if tr.kind == UNCONTROLLABLE and tr.edge == RISING:
+            with out.block(f"IF {style.enabled(plan, t)} THEN"):
+                fired(t)
+                out.otherwise()
+                entry["fault"] = out(f"FAULT[{plan.fault_index[t]}] := TRUE;")
+                out("FAULT_COUNT := FAULT_COUNT + 1;")
+                out("PN_FAULT_PENDING := TRUE;")
+        elif tr.kind == UNCONTROLLABLE:  # level
+            sig = plan.sources[plan.signal_source[t]].expr
+            with out.block(f"IF {sig} AND {style.enabled(plan, t)} THEN"):
+                fired(t)
+        else:  # controllable
+            req = plan.requests[t]
+            out(f"{req} := FALSE;")
+            cond = style.enabled(plan, t)
+            if t in plan.guard_source:
+                cond = f"{plan.sources[plan.guard_source[t]].expr} AND {cond}"
+            with out.block(f"IF {cond} THEN"):
+                fired(t, extra=[f"{req} := TRUE;"])
 
 
 def write_pointer_bindings(plan: NetPlan, instances, out: Lines) -> None:

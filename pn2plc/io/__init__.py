@@ -12,6 +12,7 @@ import re
 from pathlib import Path
 
 from pn2plc.errors import Pn2plcError
+from pn2plc.gc_pause import paused_gc
 from pn2plc.io.yaml_net import dump_net_yaml, parse_net_yaml, read_net_yaml, write_net_yaml
 from pn2plc.io.yamldoc import DEFAULT_MAX_BYTES
 from pn2plc.io.schema_check import net_schema
@@ -38,7 +39,11 @@ def load_net(path, *, max_bytes: int | None = DEFAULT_MAX_BYTES, supervisor: boo
     ``supervisor=True``: and that a supervisor can enforce its constraints).
     Raises Pn2plcError for unreadable or malformed files and unknown suffixes.
     """
-    path = Path(path)
+    with paused_gc():  # a big net is millions of long-lived objects (see pn2plc.gc_pause)
+        return _load_net(Path(path), max_bytes, supervisor, options)
+
+
+def _load_net(path: Path, max_bytes, supervisor: bool, options: dict):
     suffix = path.suffix.lower()
     if suffix in YAML_SUFFIXES:
         if options:

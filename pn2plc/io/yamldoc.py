@@ -20,6 +20,7 @@ Paths are tuples of mapping keys and list indices, as in jsonschema's
 
 from __future__ import annotations
 
+import math
 import os
 import re
 from dataclasses import dataclass, field
@@ -203,7 +204,9 @@ def load_yaml_text(text: str, name: str = "<input>", *, lenient_under=()) -> Doc
         raise Pn2plcError("YAML nesting is too deep", file=name) from None
     if root is None:
         raise Pn2plcError("the file is empty", file=name, line=1, column=1)
-    builder = _Builder(name, set(lenient_under), _count_nodes(root, name) + ALIAS_BUDGET)
+    # Without an anchor ('&') there is no alias to expand, and no need to count the tree.
+    budget = _count_nodes(root, name) + ALIAS_BUDGET if "&" in text else math.inf
+    builder = _Builder(name, set(lenient_under), budget)
     try:
         data = builder.build(root, ())
     except RecursionError:

@@ -20,7 +20,6 @@ from functools import lru_cache
 from importlib import resources
 
 import fastjsonschema
-from jsonschema import Draft202012Validator, validators
 
 from pn2plc.io.yamldoc import Document
 from pn2plc.model import did_you_mean
@@ -34,12 +33,6 @@ MATRIX_KEYS = ("pre", "post", "m0", "uncontrollable", "timed", "priority", "sign
 def _strict_integer(checker, instance) -> bool:
     # jsonschema counts 1.0 as an integer; a marking written 1.0 is a mistake.
     return isinstance(instance, int) and not isinstance(instance, bool)
-
-
-_StrictValidator = validators.extend(
-    Draft202012Validator,
-    type_checker=Draft202012Validator.TYPE_CHECKER.redefine("integer", _strict_integer),
-)
 
 
 @lru_cache(maxsize=1)
@@ -74,7 +67,13 @@ def _flat_schema(style: str) -> dict:
 @lru_cache(maxsize=2)
 def _validator(style: str):
     """The reference validator (jsonschema, draft 2020-12, strict integers): located errors."""
-    return _StrictValidator(_flat_schema(style))
+    # Imported here: a valid file never needs it, and importing it takes a tenth of a second.
+    from jsonschema import Draft202012Validator, validators
+
+    strict = validators.extend(
+        Draft202012Validator,
+        type_checker=Draft202012Validator.TYPE_CHECKER.redefine("integer", _strict_integer))
+    return strict(_flat_schema(style))
 
 
 @lru_cache(maxsize=2)

@@ -13,7 +13,6 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
 
-from jsonschema import Draft202012Validator
 
 from pn2plc.errors import Pn2plcError
 from pn2plc.io.yamldoc import Document, load_yaml_file, load_yaml_text
@@ -184,6 +183,8 @@ def build_spec(doc: Document) -> FbSpec:
 
 
 def _check_schema(doc: Document) -> None:
+    from jsonschema import Draft202012Validator  # here: a net without service FBs never loads a spec
+
     errors = [e for e in _leaves(Draft202012Validator(fb_schema()).iter_errors(doc.data))
               if not (e.validator == "unevaluatedProperties" and not _unknown_keys(e))]
     if not errors:

@@ -75,29 +75,10 @@ class EmittedEngine:
         finally:
             shutil.rmtree(self._folder, ignore_errors=True)
         _check_mapping_fits(net, mapping, artefact)
-        transitions = mapping["transitions"]
-        self._inputs = {i["original"]: i["name"] for i in mapping["inputs"]}
-        # Inputs the net reads from FB outputs (events, guards, switches) are written into the FBs.
-        self._fb_signals = {}
-        for t in net.transitions:
-            for text, key in ((t.input_signal if t.kind == "uncontrollable" else None, "signal"), (t.guard, "guard")):
-                source = transitions[t.name].get(key)
-                if text and source and source["origin"] == "fb_output":
-                    self._fb_signals[text] = source["path"]
-        for p in net.places:
-            if p.switch and p.switch not in self._inputs:
-                self._fb_signals[p.switch] = mapping["places"][p.name]["switch"]
-        # Outputs of standard FBs (a TON's Q) are computed by the runtime's own blocks, not by a plant.
-        from pn2plc.codegen.standard_fbs import standard_fb
-
-        standard = {i["name"].upper() for i in mapping["instances"].values() if standard_fb(i["type"])}
-        self._computed = {text: path for text, path in self._fb_signals.items()
-                          if path.split(".")[0].upper() in standard}
-        places = [mapping["places"][p.name]["marking"] for p in net.places]
-        requests = [transitions[t.name]["request"] for t in net.transitions if t.kind == "controllable"]
-        faults = [transitions[t.name]["fault"] for t in net.transitions if t.kind == "uncontrollable"]
-        self._read = self.runtime.reader(places + requests + faults + [mapping["fault_count"]])
-        self._split = (len(places), len(places) + len(requests), len(places) + len(requests) + len(faults))
+        paths = program_paths(net, mapping)
+        self._inputs, self._fb_signals, self._computed = paths.inputs, paths.fb_signals, paths.computed
+        self._read = self.runtime.reader(paths.outputs)
+        self._split = paths.split
         self.scan_index = 0
 
     def scan(self, inputs: Mapping[str, bool]) -> ScanRecord:
@@ -143,6 +124,41 @@ class EmittedEngine:
 
         (records, _time, _count), _scan = state
         return size_in_bytes(records) + 2 * sys.getsizeof((None, None, None))
+
+
+@dataclass(frozen=True)
+class ProgramPaths:
+    """Where the program keeps what the equivalence reads and writes (IEC paths from mapping.json)."""
+
+    inputs: dict  # net input -> the program's VAR_INPUT
+    fb_signals: dict  # net input read from an FB output (events, guards, switches) -> that output
+    computed: dict  # those of them that standard FBs compute (a TON's Q) -> their output
+    outputs: list  # markings, requests, FAULT flags, the fault count: a scan's record
+    split: tuple  # where the markings, requests and faults of ``outputs`` end
+
+
+def program_paths(net, mapping: dict) -> ProgramPaths:
+    from pn2plc.codegen.standard_fbs import standard_fb
+
+    transitions = mapping["transitions"]
+    inputs = {i["original"]: i["name"] for i in mapping["inputs"]}
+    fb_signals = {}
+    for t in net.transitions:
+        for text, key in ((t.input_signal if t.kind == "uncontrollable" else None, "signal"), (t.guard, "guard")):
+            source = transitions[t.name].get(key)
+            if text and source and source["origin"] == "fb_output":
+                fb_signals[text] = source["path"]
+    for p in net.places:
+        if p.switch and p.switch not in inputs:
+            fb_signals[p.switch] = mapping["places"][p.name]["switch"]
+    # Outputs of standard FBs (a TON's Q) are computed by the program's own blocks, not by a plant.
+    standard = {i["name"].upper() for i in mapping["instances"].values() if standard_fb(i["type"])}
+    computed = {text: path for text, path in fb_signals.items() if path.split(".")[0].upper() in standard}
+    places = [mapping["places"][p.name]["marking"] for p in net.places]
+    requests = [transitions[t.name]["request"] for t in net.transitions if t.kind == "controllable"]
+    faults = [transitions[t.name]["fault"] for t in net.transitions if t.kind == "uncontrollable"]
+    split = (len(places), len(places) + len(requests), len(places) + len(requests) + len(faults))
+    return ProgramPaths(inputs, fb_signals, computed, places + requests + faults + [mapping["fault_count"]], split)
 
 
 def _check_mapping_fits(net, mapping: dict, artefact) -> None:
@@ -521,8 +537,8 @@ def verify_exhaustive(net, options: Options = Options(), max_states: int = 10_00
             rows += [row, row, settle(row)]
         return rows
 
-    def check(inputs, node, extra):
-        want, got = ref.scan(inputs), emitted.scan(inputs)
+    def check(inputs, node, extra, got=None):
+        want, got = ref.scan(inputs), emitted.scan(inputs) if got is None else got
         result.cases += 1
         result.fired.update(want.fired)
         if _same(want, got):
@@ -549,32 +565,40 @@ def verify_exhaustive(net, options: Options = Options(), max_states: int = 10_00
     frontier = [first]
     seen = {key(ref, quiet)}
     expanding = False  # stopped in the middle of a state's input combinations
+    # An engine with ``expand`` (the native one) runs a slice of a state's combinations in one exchange
+    # and keeps their successors in scratch space of its own, which the budget is charged for.
+    expand = getattr(emitted, "expand", None)
+    chunk = getattr(emitted, "expand_chunk", 1)
     try:
-        budget.charge(per_state + per_pending, "reached states")
+        budget.charge(per_state + per_pending + getattr(emitted, "scratch_bytes", 0), "reached states")
         while frontier:
             ref_state, emitted_state, node = frontier.pop()
             if (result.states + 1) * combos > max_cases:
                 raise _SearchLimit(f"the case limit of {max_cases:,} was reached", "use the random check")
             result.states += 1
             expanding = True
-            for values in itertools.product((False, True), repeat=len(names)):
-                row = dict(zip(names, values))
-                after = settle(row)
-                ref.set_state(ref_state)
-                emitted.restore(emitted_state)
+            combinations = itertools.product((False, True), repeat=len(names))
+            while slice_ := list(itertools.islice(combinations, chunk)):
+                rows = [dict(zip(names, values)) for values in slice_]
                 # the events, held (no new edge), released
-                for inputs, extra in ((row, []), (row, [row]), (after, [row, row])):
-                    divergence = check(inputs, node, extra)
-                    if divergence is not None:
-                        result.divergence = divergence
-                        return finish()
-                state_key = key(ref, after)
-                if state_key not in seen:
-                    if len(seen) >= max_states:
-                        raise _SearchLimit(f"the state limit of {max_states:,} was reached", "raise --max-states")
-                    budget.charge(per_state + per_pending, "reached states")
-                    seen.add(state_key)
-                    frontier.append((ref.state(), emitted.snapshot(), (node, values)))
+                ran = expand(emitted_state, [(row, row, settle(row)) for row in rows]) if expand else None
+                for k, (values, row) in enumerate(zip(slice_, rows)):
+                    after = settle(row)
+                    ref.set_state(ref_state)
+                    if ran is None:
+                        emitted.restore(emitted_state)
+                    for j, (inputs, extra) in enumerate(((row, []), (row, [row]), (after, [row, row]))):
+                        divergence = check(inputs, node, extra, None if ran is None else ran[k][j])
+                        if divergence is not None:
+                            result.divergence = divergence
+                            return finish()
+                    state_key = key(ref, after)
+                    if state_key not in seen:
+                        if len(seen) >= max_states:
+                            raise _SearchLimit(f"the state limit of {max_states:,} was reached", "raise --max-states")
+                        budget.charge(per_state + per_pending, "reached states")
+                        seen.add(state_key)
+                        frontier.append((ref.state(), emitted.keep(k) if ran else emitted.snapshot(), (node, values)))
             expanding = False
             budget.release(per_pending)  # its saved states are let go now
     except (BudgetExceeded, _SearchLimit) as stop:

@@ -7,7 +7,7 @@ import sys
 from pn2plc.cli.common import duration_ms, load, non_negative_int, supervised
 from pn2plc.errors import Pn2plcError
 
-ENGINES = ("reference", "st")
+ENGINES = ("reference", "st", "native")
 DEFAULT_SCANS = 100
 # A run longer than this from an inputs file is refused unless asked for: on the silo cell a million
 # scans (2.8 hours of PLC time at 10 ms) take about 30 s and write about 100 MB of trace.
@@ -30,7 +30,8 @@ def register(sub) -> None:
     parser.add_argument("--trace", metavar="OUT.csv", help="trace file (default: standard output)")
     parser.add_argument("--engine", choices=ENGINES, default="reference",
                         help="reference: the scan contract in Python; st: the emitted IEC code in the "
-                             "embedded runtime")
+                             "embedded runtime; native: the emitted code compiled by matiec and gcc (--target iec "
+                             "or plcopen)")
     parser.add_argument("--dt", default="10ms", metavar="DURATION", help="scan period (default 10ms)")
     parser.add_argument("--plant-only", action="store_true",
                         help="do not synthesize monitor places for the constraints (monitor places already "
@@ -43,6 +44,9 @@ def register(sub) -> None:
     parser.add_argument("--artefact", metavar="DIR",
                         help="--engine st runs the files 'pn2plc generate' wrote to DIR, as they are now "
                              "(e.g. to replay a counterexample of 'pn2plc verify --artefact DIR')")
+    from pn2plc.cli.native import add_native_options
+
+    add_native_options(parser)
     loop = parser.add_argument_group(
         "closed loop", "with --plant, --engine st runs the emitted project (its service FBs included) against a "
                        "simulated plant and reports cycles, physical rule violations, FAULTs and deadlock")
@@ -105,6 +109,13 @@ def _engine(args, net, dt_ms):
     from pathlib import Path
 
     from pn2plc.equivalence import EmittedEngine, Options, artefact_options
+
+    if args.engine == "native":
+        from pn2plc.cli.native import native_factory
+
+        options = Options(target=args.target or "iec", style=args.style or "flat", alloc=args.alloc or "static",
+                          dt_ms=dt_ms)
+        return native_factory(args, net, [options])(options)
 
     if args.artefact:
         return EmittedEngine(net, artefact_options(args.artefact, dt_ms), artefact=Path(args.artefact))

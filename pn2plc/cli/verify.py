@@ -6,6 +6,7 @@ import shlex
 from pathlib import Path
 
 from pn2plc.cli.common import add_memory_option, duration_ms, load, memory_budget, out, positive_int, supervised
+from pn2plc.cli.native import add_native_options, native_factory
 
 STYLES = ("flat", "oop")
 DIVERGED = 3  # like `synthesize --require-proof`: the proof failed (1 stays "pn2plc itself failed")
@@ -57,8 +58,6 @@ def variants(args, dt_ms: int) -> list:
         return [artefact_options(args.artefact, dt_ms)]
     if args.style != "all":
         styles = (args.style,)
-    elif args.target == "plcopen":
-        styles = ("flat",)  # the portable target has no OOP
     elif args.alloc == "dynamic":
         styles = ("oop",)  # the flat style allocates nothing
     else:
@@ -73,12 +72,13 @@ def run(args) -> int:
     net = supervised(load(args.net, supervisor=True))
     dt_ms = duration_ms(args.dt, "--dt")
     chosen = variants(args, dt_ms)
+    native = native_factory(args, net, chosen) if args.executor == "native" else None
     results = []
     for options in chosen:
         artefact = Path(args.artefact) if args.artefact else None
 
         def factory(options=options, artefact=artefact):
-            return EmittedEngine(net, options, artefact=artefact)
+            return native(options) if native else EmittedEngine(net, options, artefact=artefact)
 
         if args.exhaustive:
             result = verify_exhaustive(net, options, max_states=args.max_states, engine_factory=factory,
@@ -92,7 +92,8 @@ def run(args) -> int:
         results.append(result)
         verdict = "DIVERGES" if not result.passed else "equivalent" if result.complete else \
             "INCOMPLETE (no divergence found so far)"
-        out(f"{net.name}: {options.describe()}: {what}: {result.cases} cases, {verdict} "
+        executor = ", native (matiec)" if native else ""
+        out(f"{net.name}: {options.describe()}{executor}: {what}: {result.cases} cases, {verdict} "
             f"({result.seconds:.1f} s)")
         out(f"  {result.coverage(net)}")
         note = None if args.exhaustive else delay_note(net, dt_ms, result.scans)
@@ -141,7 +142,8 @@ def write_counterexample(path: Path, net, divergence) -> None:
 def replay_command(args, path: Path, options) -> str:
     """The simulate command line that runs the counterexample on the emitted code (add --engine
     reference for the other trace): the traces first differ at the divergent scan."""
-    words = ["pn2plc", "simulate", args.net, "--inputs", str(path), "--engine", "st"]
+    engine = "native" if getattr(args, "executor", "embedded") == "native" else "st"
+    words = ["pn2plc", "simulate", args.net, "--inputs", str(path), "--engine", engine]
     if args.artefact:
         words += ["--artefact", args.artefact]
     else:
@@ -150,6 +152,9 @@ def replay_command(args, path: Path, options) -> str:
             words += ["--alloc", options.alloc]
     if args.dt != "10ms":
         words += ["--dt", args.dt]
+    if engine == "native":
+        words += [w for option in ("matiec", "beremiz") if getattr(args, option)
+                  for w in (f"--{option}", getattr(args, option))]
     return shlex.join(words)
 
 

@@ -1,0 +1,152 @@
+"""Compile an emitted artefact natively: IEC text -> iec2c (matiec) -> C -> gcc, with the driver.
+
+The ``iec`` target's file is compiled as it is; the ``plcopen`` XML goes through
+Beremiz's generator first (a process of its own, see beremiz_st.py). Stand-ins for
+external FB types come first in the text iec2c reads. Every diagnostic of iec2c is
+a defect of the emitted code; so is a gcc warning in the C that iec2c made of it
+(``warnings`` lists them; ``strict`` makes them errors).
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from pn2plc.errors import Pn2plcError
+from pn2plc.native.driver import Layout, driver_source
+
+IEC2C_OPTIONS = ("-r",)  # REF_TO/REF(): the ed. 3 references of the portable pointer bindings
+DEFAULT_OPT = "-O1"  # a 1,000-transition program takes minutes to compile at -O2, seconds at -O1
+TARGETS = ("iec", "plcopen")
+STANDINS_FILE = "standins.st"
+
+
+@dataclass
+class Build:
+    binary: Path
+    layout: Layout
+    source: Path  # the IEC text iec2c compiled (stand-ins first)
+    warnings: list = field(default_factory=list)  # gcc warnings located in the C made from the IEC text
+
+
+def iec_text(project, toolchain, folder: Path) -> str:
+    """The IEC 61131-3 text of the emitted program, as iec2c is to read it."""
+    target = project.mapping.get("target")
+    if target == "iec":
+        (name, data), = project.files.items()
+        return data.decode("utf-8")
+    if target == "plcopen":
+        if toolchain.beremiz is None:
+            from pn2plc.native.toolchain import INSTALL_BEREMIZ
+
+            raise Pn2plcError(INSTALL_BEREMIZ)
+        (name, data), = project.files.items()
+        xml, st = folder / name, folder / (Path(name).stem + ".beremiz.st")
+        xml.write_bytes(data)
+        script = Path(__file__).with_name("beremiz_st.py")
+        done = subprocess.run([sys.executable, str(script), str(toolchain.beremiz), str(xml), str(st)],
+                              capture_output=True, text=True)
+        if done.returncode != 0:
+            raise Pn2plcError(f"Beremiz's generator did not accept the emitted XML: {_last_lines(done.stderr)}",
+                              file=name)
+        return st.read_text(encoding="utf-8")
+    raise Pn2plcError(f"the native executor compiles the iec and plcopen targets, not {target!r} "
+                      f"(whose code needs CODESYS' extensions)")
+
+
+def compile_project(project, net_paths, toolchain, folder: Path, dt_ms: int, opt: str = DEFAULT_OPT,
+                    strict: bool = False) -> Build:
+    """``net_paths``: (inputs, outputs) IEC paths of the program (see equivalence.program_paths)."""
+    from pn2plc.native.standins import standin_source
+
+    folder.mkdir(parents=True, exist_ok=True)
+    text = iec_text(project, toolchain, folder)
+    if not re.search(r"\bCONFIGURATION\b", text, re.IGNORECASE):
+        raise Pn2plcError("the emitted code has no CONFIGURATION (a resource, a task and the program instance): "
+                          "iec2c compiles nothing without one", file=next(iter(project.files)))
+    source = folder / "program.st"
+    source.write_text(standin_source(project.plan) + "\n" + text, encoding="utf-8")
+    c_dir = folder / "c"
+    c_dir.mkdir(exist_ok=True)
+    done = subprocess.run([str(toolchain.iec2c), *IEC2C_OPTIONS, "-I", str(toolchain.lib), "-T", str(c_dir),
+                           str(source)], capture_output=True, text=True)
+    output = (done.stdout + done.stderr).strip()
+    if done.returncode != 0:
+        why = f"crashed (signal {-done.returncode})" if done.returncode < 0 else "refused the emitted code"
+        raise Pn2plcError(f"matiec's iec2c {why}: {_last_lines(_iec2c_messages(output)) or 'no message'}",
+                          file=str(source))
+    messages = _iec2c_messages(output)
+    if messages:
+        raise Pn2plcError(f"matiec's iec2c warns about the emitted code: {_last_lines(messages)}", file=str(source))
+    program_type, instance = _instance(c_dir / "VARIABLES.csv", project.mapping["program"])
+    inputs, outputs = net_paths
+    bounds = _array_lower_bounds(text)
+    layout = Layout(program_type=program_type, instance=instance,
+                    inputs=tuple(c_path(instance, p, bounds) for p in inputs),
+                    outputs=tuple(c_path(instance, p, bounds) for p in outputs), dt_ns=dt_ms * 1_000_000)
+    driver = folder / "driver.c"
+    driver.write_text(driver_source(layout), encoding="utf-8")
+    units = [str(driver)] + sorted(str(p) for p in c_dir.glob("*.c") if p.name != "POUS.c")  # a resource includes POUS.c
+    binary = folder / "program"
+    done = subprocess.run([toolchain.cc, opt, "-Wall", "-I", str(toolchain.headers), "-I", str(c_dir), *units,
+                           "-o", str(binary)], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise Pn2plcError(f"{toolchain.cc} did not compile the C that iec2c wrote: {_last_lines(done.stderr)}",
+                          file=str(c_dir))
+    warnings = [line for line in done.stderr.splitlines()
+                if "warning:" in line and line.startswith(str(c_dir))]
+    if strict and warnings:
+        raise Pn2plcError(f"{toolchain.cc} -Wall warns about the C of the emitted code: {warnings[0]}",
+                          file=str(c_dir))
+    return Build(binary=binary, layout=layout, source=source, warnings=warnings)
+
+
+def c_path(instance: str, path: str, lower_bounds: dict) -> str:
+    """``FIL1.FILLOK`` -> ``RES0__INST0.FIL1.FILLOK.value``; ``M[3]`` -> ``....M.value.table[3 - 1]``:
+    FB instances are plain struct members, variables are wrapped (flags, value), arrays hold a table."""
+    *instances, last = path.upper().split(".")
+    match = re.fullmatch(r"(\w+)(?:\[(-?\d+)\])?", last)
+    if match is None or not all(re.fullmatch(r"\w+", p) for p in instances):
+        raise Pn2plcError(f"cannot address {path!r} in the compiled program")
+    name, index = match.groups()
+    text = ".".join([instance, *instances, name]) + ".value"
+    if index is not None:
+        text += f".table[{int(index) - lower_bounds.get(name, 1)}]"
+    return text
+
+
+def _array_lower_bounds(text: str) -> dict:
+    return {m.group(1).upper(): int(m.group(2))
+            for m in re.finditer(r"\b(\w+)\s*:\s*ARRAY\s*\[\s*(-?\d+)\s*\.\.", text, re.IGNORECASE)}
+
+
+def _instance(variables_csv: Path, program: str) -> tuple[str, str]:
+    """(C type, C global) of the instance of ``program`` that iec2c lists in VARIABLES.csv."""
+    found = []
+    section = None
+    for line in variables_csv.read_text(encoding="utf-8", errors="replace").splitlines():
+        if line.startswith("//"):
+            section = line[2:].strip()
+        elif section == "Programs" and line.strip():
+            _number, path, type_name = line.split(";")[:3]
+            if type_name.upper() == program.upper():
+                _config, resource, instance = path.split(".")
+                found.append((type_name.upper(), f"{resource}__{instance}"))
+    if len(found) != 1:
+        raise Pn2plcError(f"the configuration must run exactly one instance of {program}, "
+                          f"iec2c found {len(found)}", file=str(variables_csv))
+    return found[0]
+
+
+def _iec2c_messages(output: str) -> list[str]:
+    """iec2c's diagnostics (it lists the files it wrote on stdout: those lines are not messages)."""
+    written = re.compile(r"^[\w.-]+\.(c|h|csv)$")
+    return [line for line in output.splitlines() if line.strip() and not written.match(line.strip())]
+
+
+def _last_lines(text, count: int = 3) -> str:
+    lines = text if isinstance(text, list) else [line for line in text.splitlines() if line.strip()]
+    return " | ".join(line.strip() for line in lines[-count:])

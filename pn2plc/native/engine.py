@@ -1,0 +1,205 @@
+"""The emitted program compiled by matiec and gcc, run by its driver process, scan by scan.
+
+It has the interface of the embedded runtime's ``EmittedEngine`` (``scan``, ``observe``,
+``snapshot``, ``restore``), so ``verify`` and ``simulate`` drive either; besides, ``run``
+takes a whole input trace in one exchange and ``expand`` a state's input combinations,
+so a check pays the pipe once per trace or per state, not once per scan.
+"""
+
+from __future__ import annotations
+
+import shutil
+import struct
+import subprocess
+import tempfile
+import weakref
+from pathlib import Path
+from typing import Mapping, Sequence
+
+from pn2plc.errors import Pn2plcError
+from pn2plc.semantics import ScanRecord
+
+BATCH = 4096  # scans per exchange of a long trace: the rows and records of one batch stay small
+EXPAND_CHUNK = 1024  # input combinations per exchange of a search; slots 0.. of the driver are their scratch
+
+
+class NativeEngine:
+    def __init__(self, net, options, toolchain, *, project=None, opt: str | None = None, strict: bool = False,
+                 folder: Path | None = None):
+        """``options``: an equivalence.Options with target ``iec`` or ``plcopen``; ``folder``: where the
+        build goes (kept; default a temporary folder removed with the engine)."""
+        from pn2plc.codegen import generate
+        from pn2plc.equivalence import _check_mapping_fits, program_paths
+        from pn2plc.native.build import DEFAULT_OPT, TARGETS, compile_project
+
+        if options.target not in TARGETS:
+            raise Pn2plcError(f"the native executor compiles the {' and '.join(TARGETS)} targets, not "
+                              f"{options.target} (its code needs CODESYS' extensions): use --target iec")
+        self.net = net
+        self.options = options
+        self.project = project or generate(net, target=options.target, style=options.style, alloc=options.alloc)
+        mapping = self.project.mapping
+        _check_mapping_fits(net, mapping, None)
+        paths = program_paths(net, mapping)
+        self._names = list(paths.inputs) + [name for name in paths.fb_signals if name not in paths.inputs]
+        in_paths = [paths.inputs.get(name) or paths.fb_signals[name] for name in self._names]
+        self._computed = list(paths.computed)
+        out_paths = list(paths.outputs) + [paths.computed[name] for name in self._computed]
+        self._split = paths.split
+        self._width = len(out_paths)
+        self._owned = folder is None
+        self.folder = Path(tempfile.mkdtemp(prefix="pn2plc-native-")) if folder is None else Path(folder)
+        try:
+            self.build = compile_project(self.project, (in_paths, out_paths), toolchain, self.folder,
+                                         options.dt_ms, opt=opt or DEFAULT_OPT, strict=strict)
+            self._process = subprocess.Popen([str(self.build.binary)], stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+        except BaseException:
+            self._remove()
+            raise
+        self._finalizer = weakref.finalize(self, _stop, self._process, self.folder if self._owned else None)
+        self.state_bytes = struct.unpack("<I", self._read(4))[0]
+        self._record = struct.Struct(f"<{self._width}q")
+        self._free: list[int] = []
+        self._next_slot = EXPAND_CHUNK
+        self._reached: list = []
+        self._last_computed = self._initial_computed()
+        self.scan_index = 0
+        self._initial = self.snapshot()
+        self.expand_chunk = EXPAND_CHUNK
+        self.scratch_bytes = EXPAND_CHUNK * self.state_bytes  # the driver's slots of an expand
+
+    # --- the pipe ---------------------------------------------------------------------------
+
+    def _send(self, data: bytes) -> None:
+        try:
+            self._process.stdin.write(data)
+            self._process.stdin.flush()
+        except BrokenPipeError:
+            raise Pn2plcError(f"the native program stopped (exit {self._process.wait()})") from None
+
+    def _read(self, size: int) -> bytes:
+        data = self._process.stdout.read(size)
+        if len(data) != size:
+            raise Pn2plcError(f"the native program stopped (exit {self._process.wait()})")
+        return data
+
+    def _row(self, inputs: Mapping[str, bool]) -> bytes:
+        return bytes(1 if inputs.get(name, False) else 0 for name in self._names)
+
+    def _records(self, count: int) -> list[tuple]:
+        data = self._read(count * self._record.size)
+        return list(self._record.iter_unpack(data))
+
+    def _to_record(self, values: tuple) -> ScanRecord:
+        a, b, c = self._split
+        record = ScanRecord(scan=self.scan_index, time_ms=self.scan_index * self.options.dt_ms,
+                            marking=tuple(values[:a]), requests=tuple(bool(v) for v in values[a:b]),
+                            faults=tuple(bool(v) for v in values[b:c]), fired=(), fault_count=values[c])
+        self._last_computed = values[c + 1:]
+        self.scan_index += 1
+        return record
+
+    def _initial_computed(self) -> tuple:
+        """Standard FB outputs before the first scan, as the program's initialisation left them."""
+        self._send(b"O")
+        return self._records(1)[0][self._split[2] + 1:]
+
+    # --- the engine interface ------------------------------------------------------------------
+
+    def scan(self, inputs: Mapping[str, bool]) -> ScanRecord:
+        self._send(b"S" + struct.pack("<I", 1) + self._row(inputs))
+        return self._to_record(self._records(1)[0])
+
+    def run(self, rows: Sequence[Mapping[str, bool]]) -> list[ScanRecord]:
+        """One record per row, exchanged in batches (only without standard FB outputs to observe:
+        those rows depend on the scan before)."""
+        out = []
+        for start in range(0, len(rows), BATCH):
+            chunk = rows[start:start + BATCH]
+            self._send(b"S" + struct.pack("<I", len(chunk)) + b"".join(self._row(r) for r in chunk))
+            out += [self._to_record(values) for values in self._records(len(chunk))]
+        return out
+
+    def observe(self, inputs: Mapping[str, bool]) -> dict:
+        if not self._computed:
+            return dict(inputs)
+        return {**inputs, **dict(zip(self._computed, (bool(v) for v in self._last_computed)))}
+
+    def snapshot(self):
+        slot = _Slot(self)
+        self._send(b"P" + struct.pack("<I", slot.index))
+        return slot, self.scan_index, self._last_computed
+
+    def restore(self, state) -> None:
+        slot, self.scan_index, self._last_computed = state
+        self._send(b"L" + struct.pack("<I", slot.index))
+
+    def snapshot_bytes(self, state) -> int:
+        """What a saved state holds: the program's struct in the driver, and its handle here."""
+        import sys
+
+        return self.state_bytes + sys.getsizeof(state) + sys.getsizeof(state[0])
+
+    def expand(self, state, sequences: Sequence[Sequence[Mapping[str, bool]]]) -> list[list[ScanRecord]]:
+        """From ``state``, each sequence of three input rows (at most EXPAND_CHUNK), in one exchange:
+        their records. The state each reached waits in a scratch slot until the next expand;
+        ``keep(k)`` saves the k-th as a snapshot."""
+        if len(sequences) > EXPAND_CHUNK:
+            raise ValueError(f"expand takes at most {EXPAND_CHUNK} sequences at once, not {len(sequences)}")
+        base, scan, computed = state
+        self._send(b"E" + struct.pack("<III", base.index, 0, len(sequences))
+                   + b"".join(self._row(r) for rows in sequences for r in rows))
+        values = self._records(3 * len(sequences))
+        out, self._reached = [], []
+        for k in range(len(sequences)):
+            self.scan_index, self._last_computed = scan, computed
+            out.append([self._to_record(v) for v in values[3 * k:3 * k + 3]])
+            self._reached.append((self.scan_index, self._last_computed))
+        return out
+
+    def keep(self, k: int):
+        """The state the k-th sequence of the last ``expand`` reached, as a snapshot."""
+        slot = _Slot(self)
+        self._send(b"C" + struct.pack("<II", k, slot.index))
+        scan, computed = self._reached[k]
+        return slot, scan, computed
+
+    def reset(self) -> None:
+        self.restore(self._initial)
+
+    def close(self) -> None:
+        self._finalizer()
+
+    def _remove(self) -> None:
+        if self._owned:
+            shutil.rmtree(self.folder, ignore_errors=True)
+
+
+class _Slot:
+    """A saved state in the driver; its slot is reused once the handle is gone."""
+
+    __slots__ = ("engine", "index", "__weakref__")
+
+    def __init__(self, engine: NativeEngine):
+        self.engine = weakref.ref(engine)
+        self.index = engine._free.pop() if engine._free else engine._next_slot
+        if self.index == engine._next_slot:
+            engine._next_slot += 1
+
+    def __del__(self):
+        engine = self.engine()
+        if engine is not None:
+            engine._free.append(self.index)
+
+
+def _stop(process, folder) -> None:
+    if process.poll() is None:
+        try:
+            process.stdin.write(b"Q")
+            process.stdin.close()
+        except (BrokenPipeError, ValueError):
+            pass  # it has stopped already: nothing to tell it
+        process.wait()
+    process.stdout.close()
+    if folder is not None:
+        shutil.rmtree(folder, ignore_errors=True)

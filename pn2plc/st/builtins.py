@@ -291,6 +291,9 @@ def f_adr(comp, e, ctx):
     if isinstance(arg, A.Lit):
         code, t = comp.expr(arg, ctx)       # ADR('text'): the address of a constant
         return f"_ItemPtr([{code}], 0)", T.PointerT(t)
+    if isinstance(arg, A.This):  # ADR(THIS^): an FB hands its own address on (e.g. to register itself)
+        code, t = comp.expr(arg, ctx)
+        return f"_ObjPtr({code})", T.PointerT(t)
     lv = comp.lvalue(arg, ctx)
     if lv.type.kind == "opaque":
         return lv.get(), T.PointerT(lv.type)

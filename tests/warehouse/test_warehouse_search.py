@@ -1,0 +1,62 @@
+"""The distributed path search of the warehouse library, run in the embedded IEC runtime.
+
+The FBs (library/warehouse/, emitted as ST and loaded as a PLC would) must find
+exactly the simple paths networkx enumerates on the same layout graph, and the
+same shortest one, with the message count the oracle predicts and within the
+stated worst case.
+"""
+
+from pathlib import Path
+
+from tests.warehouse import bench, oracle
+
+from pn2plc.sim.warehouse_layout import FB_TYPES, load_layout
+
+LAYOUT = Path(__file__).resolve().parents[2] / "examples" / "warehouse" / "layout.yaml"
+
+
+def thesis_run():
+    layout = load_layout(LAYOUT)
+    scenario = layout.scenarios["thesis"]
+    names = {n.name: n.name for n in layout.nodes}
+    rt = bench.runtime({n.name: FB_TYPES[n.type] for n in layout.nodes})
+    bench.configure(rt, layout, names, **scenario)
+    return layout, scenario, bench.search(rt, "A1")
+
+
+def test_thesis_layout_27_paths_shortest_to_b11_through_b1_or_b2():
+    layout, scenario, found = thesis_run()
+    ids = {n.name: n.id for n in layout.nodes}
+    by_id = {n.id: n.name for n in layout.nodes}
+    expected = oracle.feasible_paths(layout, "A1", scenario["candidates"], scenario["out_of_order"],
+                                     scenario["elevators"])
+    got = {tuple(by_id[i] for i in path): length for path, length in found["paths"]}
+    assert len(found["paths"]) == len(got) == 27  # the thesis' figure, no path reported twice
+    assert got == expected
+    assert found["complete"] and found["lost"] == 0
+    best = tuple(by_id[i] for i in found["best"])
+    assert best == oracle.shortest(expected, ids)
+    assert best[-1] == "B11" and ("B1" in best or "B2" in best)
+    # the tie the thesis names: through B1 and through B2 equally short
+    ties = [p for p, length in expected.items() if length == expected[best]]
+    assert found["ties"] == len(ties) == 2
+    assert {("B1" in p, "B2" in p) for p in ties} == {(True, False), (False, True)}
+    assert found["best_len"] == expected[best]
+
+
+def test_thesis_layout_message_count_and_scans_within_the_bound():
+    layout, scenario, found = thesis_run()
+    exact = oracle.message_count(layout, "A1", scenario["candidates"], scenario["out_of_order"])
+    assert found["messages"] == exact
+    assert exact <= oracle.message_bound(len(layout.nodes), len(scenario["candidates"]))
+    # every scan in which messages are in flight takes at least one out of a mailbox
+    assert found["scans"] <= exact + 2
+
+
+def test_out_of_order_nodes_drop_requests_and_paths():
+    layout = load_layout(LAYOUT)
+    scenario = dict(layout.scenarios["thesis"], out_of_order=["B4", "B5", "BL"])
+    rt = bench.runtime({n.name: FB_TYPES[n.type] for n in layout.nodes})
+    bench.configure(rt, layout, {n.name: n.name for n in layout.nodes}, **scenario)
+    found = bench.search(rt, "A1")
+    assert found["paths"] == [] and found["best"] == () and found["complete"]  # BL cuts zone B off

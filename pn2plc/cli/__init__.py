@@ -21,7 +21,7 @@ from pn2plc.errors import Pn2plcError
 
 # Command modules, in the order `pn2plc --help` lists them.
 COMMANDS = ("check", "simulate", "imports", "synthesize", "analyze", "generate",
-            "verify", "export", "st")
+            "verify", "export", "st", "cell")
 
 
 def build_parser() -> argparse.ArgumentParser:

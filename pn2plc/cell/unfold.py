@@ -1,0 +1,160 @@
+"""The coloured model unfolded into an ordinary net, with a map back to the cell.
+
+One place per (coloured place, colour) and one transition per occurrence.
+Names say where each comes from: ``Watcher.wtc1.idle`` (resource instance and
+state), ``Drilling.drl1.wtc_moving`` (task instance and phase; when a task
+could hold one of several instances of a resource the instances follow:
+``Drilling.drl1.wtc_moving.wtc2``), ``Drilling.drl1.wtc_go_to_pos`` (task
+instance and event). An occurrence that tests states (a read arc, e.g. a part
+of the resource that stays where it is) says so: ``...wtc_go_to_pos.if_moving``.
+A name that would still be shared gets the resource states it leaves, then the
+phase it leaves, then a number.
+
+Bindings: a task's service request is a controllable transition driving the
+request inputs of the instances it involves (``wtc1.go_to_pos``); a service
+completion is uncontrollable and listens to the completion output of the
+(first) instance involved; a resource's internal event is uncontrollable on
+that instance's output of the same name; a row with a duration ends with a
+timed transition. Comparisons of continuous states or data, which the net
+cannot decide, become a guard (controllable) or the signal (uncontrollable)
+``<instance>_<condition>`` in a task: a BOOL the program receives; in a
+resource the condition is an output of the resource's FB, which owns the
+continuous state (``wtc1.at_home_position``).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections import Counter
+from dataclasses import dataclass
+
+from pn2plc.cell.merge import COMPLETION, DELAY, REQUEST, RESOURCE_INTERNAL, TASK_INTERNAL, ColouredModel
+from pn2plc.model import CONTROLLABLE, TIMED, UNCONTROLLABLE, PetriNet, Place, Transition
+
+_IDENT = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+MAP_SCHEMA = 1
+
+
+@dataclass
+class Unfolding:
+    net: PetriNet
+    place_of: dict  # (block, key, colour) -> place name
+    transition_of: list  # per merged transition: [transition name per occurrence]
+    cell_map: dict  # the JSON map back to the cell
+
+
+def unfold(model: ColouredModel) -> Unfolding:
+    cell = model.cell
+    counts = {name: len(cell.instances.get(name, ())) for name in (b.name for b in cell.blocks)}
+
+    def ambiguous(resource: str, subset) -> bool:
+        return math.comb(counts[resource], len(subset)) > 1
+
+    def held_suffix(held) -> str:
+        return "".join(f".{'&'.join(subset)}" for resource, subset in held if ambiguous(resource, subset))
+
+    place_of, places, place_info = {}, [], {}
+    for (block, key), cp in model.places.items():
+        for colour in cp.colours:
+            if cp.kind == "phase":
+                name = f"{block}.{colour[0]}.{key}{held_suffix(colour[1])}"
+                info = {"block": block, "instance": colour[0], "kind": "phase", "phase": key,
+                        "holds": {r: list(s) for r, s in colour[1]}}
+            else:
+                name = f"{block}.{colour[0]}.{key}"
+                info = {"block": block, "instance": colour[0], "kind": cp.kind,
+                        ("state" if cp.kind == "state" else "row_delay"): key}
+            place_of[(block, key, colour)] = name
+            places.append(Place(name=name, marking=model.initial.get((block, key, colour), 0)))
+            place_info[name] = info
+
+    drafts = []  # (merged index, occurrence, [name candidates], transition fields, info)
+    for m, merged in enumerate(model.transitions):
+        for occurrence in merged.occurrences:
+            instance = occurrence.colour[0]
+            label = merged.event or (merged.condition if _IDENT.match(merged.condition) else f"r{merged.row + 1}")
+            if merged.kind == DELAY:
+                label = f"{merged.source}_{merged.target}.r{merged.row + 1}.elapsed"
+            base = f"{merged.block}.{instance}.{label}"
+            if len(occurrence.colour) > 1:
+                base += held_suffix(occurrence.colour[1])
+                held = dict(occurrence.colour[1])
+                for resource, subset in occurrence.instances.items():
+                    if resource not in held and ambiguous(resource, subset):
+                        base += f".{'&'.join(subset)}"
+            via = "_".join(cell.resource(mv.resource).rows[mv.row].source for mv in occurrence.moves)
+            tests = "_".join(place_of[p].rsplit(".", 1)[-1] for p in occurrence.reads)
+            tested = f".if_{tests}" if tests else ""
+            detail = base + (f".via_{via}" if via else "") + tested
+            candidates = [base + tested, detail, f"{detail}.from_{merged.source}"]
+            fields = _binding(merged, occurrence, instance, label)
+            info = {"block": merged.block, "instance": instance, "kind": merged.kind, "event": merged.event,
+                    "row": merged.row + 1, "from": merged.source, "to": merged.target,
+                    "condition": merged.condition,
+                    "resources": {r: list(s) for r, s in occurrence.instances.items()},
+                    "rows": [{"resource": mv.resource, "instance": mv.instance, "row": mv.row + 1,
+                              "from": cell.resource(mv.resource).rows[mv.row].source,
+                              "to": cell.resource(mv.resource).rows[mv.row].target} for mv in occurrence.moves],
+                    "reads": [place_of[p] for p in occurrence.reads]}
+            if merged.comparisons:
+                info["comparisons"] = list(merged.comparisons)
+            if len(occurrence.colour) > 1:
+                info["holds"] = {r: list(s) for r, s in occurrence.colour[1]}
+            drafts.append((m, occurrence, candidates, fields, info))
+
+    names = _unique([d[2] for d in drafts], reserved={p.name for p in places})
+    transitions, transition_of, transition_info = [], [[] for _ in model.transitions], {}
+    for (m, occurrence, _, fields, info), name in zip(drafts, names):
+        pre = {place_of[k]: w for k, w in occurrence.pre.items()}
+        post = {place_of[k]: w for k, w in occurrence.post.items()}
+        transitions.append(Transition(name=name, pre=pre, post=post, **fields))
+        transition_of[m].append(name)
+        transition_info[name] = info
+    instances = {i: {"type": r.name} for r in cell.resources for i in cell.instances.get(r.name, ())}
+    net = PetriNet(name=cell.name, places=places, transitions=transitions, instances=instances)
+    cell_map = {"schema": MAP_SCHEMA, "cell": cell.name, "places": place_info, "transitions": transition_info,
+                "unused_rows": [{"resource": r, "row": i + 1, "event": e} for r, i, e in model.unused_rows]}
+    return Unfolding(net=net, place_of=place_of, transition_of=transition_of, cell_map=cell_map)
+
+
+def _binding(merged, occurrence, instance: str, label: str) -> dict:
+    condition = merged.condition if _IDENT.match(merged.condition) else f"r{merged.row + 1}"
+    program_input = f"{instance}_{condition}"
+    if merged.kind == DELAY:
+        return {"kind": TIMED, "delay_ms": merged.delay_ms}
+    if merged.kind in (REQUEST, TASK_INTERNAL):
+        request = tuple(f"{i}.{link.resource_event}" for link in merged.links
+                        for i in occurrence.instances[link.resource]) if merged.kind == REQUEST else ()
+        return {"kind": CONTROLLABLE, "request": request or None,
+                "guard": program_input if merged.comparisons else None}
+    if merged.kind == COMPLETION:
+        link = merged.links[0]
+        first = occurrence.instances[link.resource][0]
+        if merged.comparisons:
+            return {"kind": UNCONTROLLABLE, "signal": program_input}
+        return {"kind": UNCONTROLLABLE, "event": f"{first}.{link.resource_event}"}
+    assert merged.kind == RESOURCE_INTERNAL  # the resource's FB computes its own conditions
+    return {"kind": UNCONTROLLABLE, "event": f"{instance}.{merged.event or condition}"}
+
+
+def _unique(candidate_lists, reserved) -> list[str]:
+    """The first candidate of each list that no other list shares, else a numbered last candidate."""
+    chosen = [c[0] for c in candidate_lists]
+    for level in range(1, max(len(c) for c in candidate_lists) + 1):
+        counts = Counter(chosen)
+        clash = [i for i, name in enumerate(chosen) if counts[name] > 1 or name in reserved]
+        if not clash:
+            return chosen
+        for i in clash:
+            options = candidate_lists[i]
+            chosen[i] = options[min(level, len(options) - 1)]
+    counts = Counter(chosen)
+    seen = Counter()
+    out = []
+    for name in chosen:
+        if counts[name] > 1 or name in reserved:
+            seen[name] += 1
+            name = f"{name}.{seen[name]}"
+        out.append(name)
+    return out

@@ -1,0 +1,131 @@
+"""``pn2plc cell build|export|analyze|supervise``: robotic cells from resource and task tables."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from pn2plc.cli.common import add_memory_option, memory_budget, non_negative_int, out
+
+
+def register(sub) -> None:
+    parser = sub.add_parser(
+        "cell", help="robotic cells from resource and task tables: build the net, export, find deadlocks",
+        description="Build the net of a robotic cell described by its resources and tasks (cell.yaml), "
+                    "export the coloured model, explain its deadlocks in the cell's terms and add a "
+                    "supervisor that prevents them.")
+    commands = parser.add_subparsers(dest="cell_command", metavar="COMMAND")
+
+    build = commands.add_parser("build", help="write the unfolded net (net.yaml) and the map back to the cell",
+                                description="Merge the tasks with the resources they use and unfold the coloured "
+                                            "model into an ordinary net that every other command takes.")
+    build.add_argument("cell", help="cell.yaml")
+    build.add_argument("-o", "--output", required=True, metavar="NET.yaml", help="the net to write")
+    build.add_argument("--map", metavar="MAP.json",
+                       help="the map from net names back to blocks, instances, states and rows "
+                            "(default: NET.map.json next to the net)")
+    build.set_defaults(run=run_build)
+
+    export = commands.add_parser("export", help="write the coloured model (JSON) and pictures (Graphviz)",
+                                 description="Write the merged coloured model as JSON (format "
+                                             "pn2plc-coloured-cell, see the README) and, with --dot or --svg, "
+                                             "a picture of every block and of the merged cell into a folder.")
+    export.add_argument("cell", help="cell.yaml")
+    export.add_argument("-o", "--output", metavar="MODEL.json", help="the coloured model")
+    pictures = export.add_mutually_exclusive_group()
+    pictures.add_argument("--dot", metavar="DIR", help="write <block>.dot and <cell>.merged.dot into DIR")
+    pictures.add_argument("--svg", metavar="DIR", help="render them as SVG into DIR (needs Graphviz)")
+    export.set_defaults(run=run_export)
+
+    analyze = commands.add_parser("analyze", help="every reachable deadlock, explained in the cell's terms",
+                                  description="Explore the cell's state space and report every reachable "
+                                              "deadlock: the task and resource instances involved, their "
+                                              "phases and states, what each holds and waits for, the events "
+                                              "that cannot occur and the shortest sequence of service events "
+                                              "leading there. Exit 0 when none is reachable, 3 when one is, "
+                                              "4 when the search stopped at a limit before finding one.")
+    analyze.add_argument("cell", help="cell.yaml")
+    analyze.add_argument("--max-states", type=non_negative_int, default=1_000_000, metavar="N",
+                         help="state limit (default 1000000)")
+    add_memory_option(analyze)
+    analyze.add_argument("--json", action="store_true", help="print the report as JSON")
+    analyze.set_defaults(run=run_analyze)
+    parser.set_defaults(run=lambda args: _help(parser))
+
+
+def _help(parser) -> int:
+    parser.print_help()
+    return 2
+
+
+def _built(path: str):
+    from pn2plc.cell.build import build_cell_file
+
+    return build_cell_file(path)
+
+
+def run_build(args) -> int:
+    from pn2plc.atomic import write_text
+    from pn2plc.io import dump_net_yaml
+    from pn2plc.validate import validate_net
+
+    built = _built(args.cell)
+    validate_net(built.net)
+    output = Path(args.output)
+    map_path = Path(args.map) if args.map else output.with_name(output.stem + ".map.json")
+    net_text, map_text = dump_net_yaml(built.net), built.map_json()
+    write_text(map_path, map_text)
+    write_text(output, net_text)
+    summary = built.net.summary()
+    out(f"{output}: {summary['places']} places, {summary['transitions']} transitions "
+        f"({summary['by_kind']['controllable']} requests, {summary['by_kind']['uncontrollable']} completions and "
+        f"conditions, {summary['by_kind']['timed']} timed), {summary['arcs']} arcs; map in {map_path}")
+    return 0
+
+
+def run_export(args) -> int:
+    from pn2plc.atomic import write_text
+    from pn2plc.cell.export import block_picture_net, coloured_json, merged_picture_net
+    from pn2plc.errors import Pn2plcError
+    from pn2plc.export.dot import net_to_dot, svg_bytes
+
+    if not args.output and not args.dot and not args.svg:
+        raise Pn2plcError("nothing to write: give -o MODEL.json, --dot DIR or --svg DIR")
+    built = _built(args.cell)
+    files = {}
+    if args.output:
+        files[Path(args.output)] = coloured_json(built.model).encode("utf-8")
+    folder = args.dot or args.svg
+    if folder:
+        nets = [(block.name, block_picture_net(block)) for block in built.cell.blocks]
+        nets.append((f"{built.cell.name}.merged", merged_picture_net(built.model)))
+        for stem, net in nets:
+            text = net_to_dot(net, rankdir="LR")
+            if args.svg:
+                files[Path(folder) / f"{stem}.svg"] = svg_bytes(text, target=str(Path(folder) / f"{stem}.svg"))
+            else:
+                files[Path(folder) / f"{stem}.dot"] = text.encode("utf-8")
+    from pn2plc.atomic import write_bytes
+
+    for path, data in files.items():  # everything is computed first: a bad input writes nothing
+        path.parent.mkdir(parents=True, exist_ok=True)
+        write_bytes(path, data)
+    out(f"wrote {len(files)} file{'s' if len(files) != 1 else ''}")
+    return 0
+
+
+def run_analyze(args) -> int:
+    from pn2plc.cell.deadlocks import find_deadlocks
+    from pn2plc.errors import Pn2plcError
+
+    if args.max_states < 1:
+        raise Pn2plcError("--max-states must be at least 1")
+    built = _built(args.cell)
+    report = find_deadlocks(built, max_states=args.max_states, budget=memory_budget(args))
+    if args.json:
+        out(json.dumps(report.to_dict(), indent=2))
+    else:
+        out(report.render().rstrip("\n"))
+    if report.deadlocks:
+        return 3
+    return 0 if report.complete else 4

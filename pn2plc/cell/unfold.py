@@ -7,8 +7,8 @@ could hold one of several instances of a resource the instances follow:
 ``Drilling.drl1.wtc_moving.wtc2``), ``Drilling.drl1.wtc_go_to_pos`` (task
 instance and event). An occurrence that tests states (a read arc, e.g. a part
 of the resource that stays where it is) says so: ``...wtc_go_to_pos.if_moving``.
-A name that would still be shared gets the resource states it leaves, then the
-phase it leaves, then a number.
+A name that would still be shared gets the phase (state) it leaves, then the
+resource states it leaves, then a number.
 
 Bindings: a task's service request is a controllable transition driving the
 request inputs of the instances it involves (``wtc1.go_to_pos``); a service
@@ -73,7 +73,7 @@ def unfold(model: ColouredModel) -> Unfolding:
     for m, merged in enumerate(model.transitions):
         for occurrence in merged.occurrences:
             instance = occurrence.colour[0]
-            label = merged.event or (merged.condition if _IDENT.match(merged.condition) else f"r{merged.row + 1}")
+            label = merged.condition if _IDENT.match(merged.condition) else (merged.event or f"r{merged.row + 1}")
             if merged.kind == DELAY:
                 label = f"{merged.source}_{merged.target}.r{merged.row + 1}.elapsed"
             base = f"{merged.block}.{instance}.{label}"
@@ -86,8 +86,8 @@ def unfold(model: ColouredModel) -> Unfolding:
             via = "_".join(cell.resource(mv.resource).rows[mv.row].source for mv in occurrence.moves)
             tests = "_".join(place_of[p].rsplit(".", 1)[-1] for p in occurrence.reads)
             tested = f".if_{tests}" if tests else ""
-            detail = base + (f".via_{via}" if via else "") + tested
-            candidates = [base + tested, detail, f"{detail}.from_{merged.source}"]
+            phase = f"{base}.from_{merged.source}"
+            candidates = [base + tested, phase + tested, phase + (f".via_{via}" if via else "") + tested]
             fields = _binding(merged, occurrence, instance, label)
             info = {"block": merged.block, "instance": instance, "kind": merged.kind, "event": merged.event,
                     "row": merged.row + 1, "from": merged.source, "to": merged.target,

@@ -50,6 +50,21 @@ def register(sub) -> None:
     add_memory_option(analyze)
     analyze.add_argument("--json", action="store_true", help="print the report as JSON")
     analyze.set_defaults(run=run_analyze)
+    supervise = commands.add_parser(
+        "supervise", help="add monitor places that prevent every deadlock, proven on the state space",
+        description="Siphon-based deadlock prevention (Ezpeleta, Colom, Martinez 1995): every siphon that a "
+                    "reachable deadlock empties gets a monitor place that keeps it marked, repeated until no "
+                    "deadlock is reachable. Writes the supervised net (monitor places and their constraints: "
+                    "generate and verify take it as it is) and reports its permissiveness against the "
+                    "maximally permissive deadlock-avoiding supervisor. Exit 3 when it cannot be proven.")
+    supervise.add_argument("cell", help="cell.yaml")
+    supervise.add_argument("-o", "--output", required=True, metavar="NET.yaml", help="the supervised net")
+    supervise.add_argument("--map", metavar="MAP.json", help="the map back to the cell (default NET.map.json)")
+    supervise.add_argument("--max-states", type=non_negative_int, default=1_000_000, metavar="N",
+                           help="state limit of each search (default 1000000)")
+    add_memory_option(supervise)
+    supervise.add_argument("--json", action="store_true", help="print the report as JSON")
+    supervise.set_defaults(run=run_supervise)
     parser.set_defaults(run=lambda args: _help(parser))
 
 
@@ -129,3 +144,27 @@ def run_analyze(args) -> int:
     if report.deadlocks:
         return 3
     return 0 if report.complete else 4
+
+
+def run_supervise(args) -> int:
+    from pn2plc.atomic import write_text
+    from pn2plc.cell.prevention import prevent_deadlocks
+    from pn2plc.errors import Pn2plcError
+    from pn2plc.io import dump_net_yaml
+
+    if args.max_states < 1:
+        raise Pn2plcError("--max-states must be at least 1")
+    built = _built(args.cell)
+    result = prevent_deadlocks(built.net, max_states=args.max_states, budget_bytes=args.max_memory)
+    if args.json:
+        out(json.dumps(result.to_dict(), indent=2))
+    else:
+        out(result.render().rstrip("\n"))
+    if not result.deadlock_free:
+        return 3 if result.complete else 4
+    output = Path(args.output)
+    map_path = Path(args.map) if args.map else output.with_name(output.stem + ".map.json")
+    net_text, map_text = dump_net_yaml(result.supervised), built.map_json()
+    write_text(map_path, map_text)
+    write_text(output, net_text)
+    return 0

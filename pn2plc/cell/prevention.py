@@ -1,0 +1,183 @@
+"""Deadlock prevention for a cell: monitor places that keep siphons marked.
+
+The method is siphon-based control in the manner of Ezpeleta, Colom and
+Martínez (1995, for S3PR nets): a siphon that empties can never be marked
+again, so every transition fed only by it is dead; a monitor place enforcing
+``M(S) >= 1`` (a linear marking constraint, turned into a monitor place by
+pn2plc's supervisor synthesis, which also takes care of the uncontrollable
+transitions) keeps it marked. Instead of enumerating every strict minimal
+siphon of the net, the siphons are taken from the reachable deadlocks: the
+unmarked places of a dead marking contain a siphon, a minimal one of those is
+controlled, and the search is repeated on the supervised net (monitor places
+can form new siphons: their constraints are rewritten over plant places by the
+monitor's place invariant) until no deadlock is reachable.
+
+Limits, said plainly: it needs the complete state space of each round (a
+memory budget ends it with ``complete: false``); it is not maximally
+permissive in general (its permissiveness is counted against the maximally
+permissive deadlock-avoiding supervisor of :mod:`pn2plc.supervisor.liveness`,
+computed on the same state space); it guarantees deadlock freedom, not
+liveness of every transition (the unfolded cell has occurrences that no
+reachable marking enables); and it can fail when a siphon's constraint has no
+admissible form with respect to uncontrollable transitions, or when rounds
+stop adding new constraints (both reported, never hidden).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from pn2plc.analysis.budget import MemoryBudget
+from pn2plc.analysis.reachability import explore
+from pn2plc.analysis.siphons import minimal_siphon_within
+from pn2plc.model import MONITOR, Constraint, PetriNet, with_places_and_transitions
+from pn2plc.supervisor import SupervisorError, decide, synthesize
+from pn2plc.supervisor.liveness import deadlock_avoiding_states
+
+MAX_ROUNDS = 12
+
+
+@dataclass
+class Prevention:
+    supervised: PetriNet | None
+    constraints: list  # the siphon constraints, over plant places
+    siphons: list  # the siphons they keep marked (place names, monitor places included)
+    rounds: int
+    deadlock_free: bool | None  # None: a search stopped at a limit
+    reason: str | None = None  # why it stopped without a proof
+    plant_states: int | None = None
+    live_states: int | None = None  # plant states the maximally permissive supervisor admits
+    admitted_states: int | None = None  # plant markings the siphon supervisor lets the cell reach
+    admitted_are_live: bool | None = None  # every admitted marking is one of the live ones
+    supervised_states: int | None = None
+    complete: bool = True  # False: a search stopped at the state limit or the memory budget
+    history: list = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        return {"complete": self.complete, "method": "siphon-based control (Ezpeleta, Colom, Martinez 1995), siphons from reachable "
+                          "deadlocks, iterated",
+                "deadlock_free": self.deadlock_free, "reason": self.reason, "rounds": self.rounds,
+                "constraints": [{"name": c.name, "expr": c.text} for c in self.constraints],
+                "siphons": [sorted(s) for s in self.siphons],
+                "permissiveness": {"plant_states": self.plant_states, "live_states": self.live_states,
+                                   "admitted_states": self.admitted_states,
+                                   "admitted_are_live": self.admitted_are_live,
+                                   "maximally_permissive": (self.admitted_states == self.live_states)
+                                   if self.admitted_states is not None and self.live_states is not None else None},
+                "history": self.history}
+
+    def render(self) -> str:
+        lines = ["deadlock prevention: siphon-based control (Ezpeleta, Colom, Martinez 1995)"]
+        for c, s in zip(self.constraints, self.siphons):
+            lines.append(f"  {c.name}: keeps the siphon {{{', '.join(sorted(s))}}} marked: {c.text}")
+        if self.deadlock_free:
+            lines.append(f"  proven on the state space: no reachable deadlock ({self.supervised_states} states, "
+                         f"{self.rounds} round(s))")
+        else:
+            lines.append(f"  not proven: {self.reason}")
+        if self.live_states is not None:
+            lines.append(f"  permissiveness: {self.admitted_states} of the {self.live_states} plant states the "
+                         f"maximally permissive deadlock-avoiding supervisor admits "
+                         f"(plant: {self.plant_states} reachable states)")
+        return "\n".join(lines) + "\n"
+
+
+def _monitor_invariants(net: PetriNet, supervised: PetriNet) -> dict:
+    """monitor place -> (coeffs, bound): M(monitor) = bound - sum(coeffs * M) over plant places."""
+    forms = {d.constraint.name: d.form for d in decide(net, 0)}
+    out = {}
+    for place in supervised.places:
+        if place.kind == MONITOR and place.constraint in forms:
+            form = forms[place.constraint]
+            out[place.name] = (dict(form.coeffs), int(form.bound))
+    return out
+
+
+def siphon_constraint(name: str, siphon, invariants: dict) -> Constraint:
+    """``M(S) >= 1`` over plant places (a monitor in S replaced by its invariant)."""
+    coeffs: dict[str, int] = {}
+    constant = 0
+    for p in sorted(siphon):
+        if p in invariants:
+            l, b = invariants[p]
+            constant += b
+            for q, c in l.items():
+                coeffs[q] = coeffs.get(q, 0) - c
+        else:
+            coeffs[p] = coeffs.get(p, 0) + 1
+    coeffs = {p: c for p, c in coeffs.items() if c}
+    # sum(coeffs * M) + constant >= 1  <=>  -sum(coeffs * M) <= constant - 1
+    negated = {p: -c for p, c in coeffs.items()}
+    terms = " + ".join(p if c == 1 else f"{c}*{p}" for p, c in coeffs.items())
+    return Constraint(name=name, coeffs=negated, bound=constant - 1, text=f"{terms} >= {1 - constant}")
+
+
+def prevent_deadlocks(plant: PetriNet, *, max_states: int = 1_000_000, budget_bytes: int | None = None,
+                      max_rounds: int = MAX_ROUNDS) -> Prevention:
+    def budget():
+        return MemoryBudget(budget_bytes) if budget_bytes else MemoryBudget()
+
+    base = plant_result = explore(plant, max_states=max_states, budget=budget(), check_unbounded=False)
+    constraints: list[Constraint] = []
+    siphons: list = []
+    result = Prevention(supervised=None, constraints=constraints, siphons=siphons, rounds=0, deadlock_free=None)
+    supervised = plant
+    for round_number in range(1, max_rounds + 1):
+        result.rounds = round_number
+        net = with_places_and_transitions(plant, constraints=tuple(constraints))
+        try:
+            supervised = synthesize(net, max_states=0) if constraints else plant
+        except SupervisorError as problem:
+            result.reason = f"the constraint of a siphon cannot be enforced: {problem}"
+            return result
+        explored = base if round_number == 1 else explore(supervised, max_states=max_states, budget=budget(),
+                                                         check_unbounded=False)
+        dead = explored.deadlock_states
+        result.history.append({"round": round_number, "states": explored.states, "deadlocks": int(dead.size),
+                               "complete": explored.complete})
+        if dead.size == 0:
+            if not explored.complete:
+                result.complete = False
+                result.reason = f"the search stopped before the end: {explored.reason}"
+                result.supervised = supervised
+                return result
+            result.deadlock_free = True
+            result.supervised = supervised
+            result.supervised_states = explored.states
+            break
+        invariants = _monitor_invariants(net, supervised) if constraints else {}
+        names = supervised.place_names
+        added = 0
+        for state in dead:
+            empty = [names[i] for i in range(len(names)) if explored.markings[state][i] == 0]
+            siphon = minimal_siphon_within(supervised, empty)
+            if not siphon or siphon in siphons:
+                continue
+            constraint = siphon_constraint(f"siphon_{len(constraints) + 1}", siphon, invariants)
+            if any(c.coeffs == constraint.coeffs and c.bound == constraint.bound for c in constraints):
+                continue
+            constraints.append(constraint)
+            siphons.append(siphon)
+            added += 1
+        if not added:
+            result.reason = "a reachable deadlock empties no new siphon: siphon control cannot remove it"
+            result.supervised = supervised
+            return result
+    else:
+        result.reason = f"still deadlocked after {max_rounds} rounds"
+        result.supervised = supervised
+        return result
+    if plant_result.complete:
+        good, reached = deadlock_avoiding_states(plant_result)
+        result.plant_states = plant_result.states
+        result.live_states = int(reached.sum())
+        final = explore(supervised, max_states=max_states, budget=budget(), check_unbounded=False)
+        plant_columns = [supervised.place_index[p] for p in plant.place_names]
+        projected = {row.tobytes() for row in np.ascontiguousarray(
+            final.markings[:, plant_columns].astype(plant_result.markings.dtype))}
+        result.admitted_states = len(projected)
+        indices = [plant_result.index_of(np.frombuffer(key, dtype=plant_result.markings.dtype)) for key in projected]
+        result.admitted_are_live = all(i is not None and bool(reached[i]) for i in indices)
+    return result

@@ -9,7 +9,7 @@ import sys
 def register(subparsers):
     p = subparsers.add_parser("st", help="the embedded IEC 61131-3 runtime: check IEC code")
     sub = p.add_subparsers(dest="st_command", metavar="SUBCOMMAND")
-    c = sub.add_parser("check", help="parse and type-check PLCopen XML or .st files, report each POU")
+    c = sub.add_parser("check", help="parse and type-check PLCopen XML, .st or TwinCAT (.TcPOU..., or a folder) files, report each POU")
     c.add_argument("files", nargs="+", metavar="FILE")
     c.add_argument("--json", action="store_true", help="print the report as JSON")
     c.set_defaults(run=run_check)

@@ -46,7 +46,7 @@ class Literal:
 
 @dataclass(slots=True)
 class Token:
-    kind: str      # IDENT, KW, LIT, OP, EOF
+    kind: str      # IDENT, KW, LIT, OP, ADDR, EOF
     value: object  # upper-cased name, Literal, or operator text
     line: int
     col: int
@@ -60,6 +60,9 @@ _NUMBER = re.compile(r"[0-9][0-9_]*(\.[0-9_]+)?([eE][+-]?[0-9]+)?")
 _BASED = re.compile(r"[0-9A-Fa-f_]+")
 _TIMEVAL = re.compile(r"[-+]?[0-9A-Za-z_.:]+")
 _WS = re.compile(r"[ \t\r\f\v]+")
+# A directly represented variable (IEC 61131-3 2.4.1.1): %IX0.1, %QW4, %MD10, and the
+# incomplete %I* / %Q* of CODESYS and TwinCAT, whose address the I/O mapping assigns.
+_DIRECT_ADDRESS = re.compile(r"%[IQM](?:\*|[XBWDL]?[0-9]+(?:\.[0-9]+)*)", re.IGNORECASE)
 _TIME_UNIT = re.compile(r"([0-9][0-9_]*(?:\.[0-9_]+)?)(d|h|ms|m|s|us|ns)", re.IGNORECASE)
 _UNIT_MS = {"d": 86_400_000, "h": 3_600_000, "m": 60_000, "s": 1000, "ms": 1, "us": 0.001, "ns": 0.000001}
 
@@ -274,6 +277,13 @@ def tokenize(text: str, *, file: str | None = None, pou: str | None = None,
             else:
                 toks.append(Token("KW" if word in KEYWORDS else "IDENT", word, tline, tcol))
             i = j
+            continue
+        if ch == "%":
+            m = _DIRECT_ADDRESS.match(text, i)
+            if m is None:
+                err("a direct address is %I, %Q or %M, a size (X, B, W, D, L) and a number, or %I* / %Q*", i)
+            toks.append(Token("ADDR", m.group(0).upper(), tline, tcol))
+            i = m.end()
             continue
         m = _OP_RE.match(text, i)
         if m is None:

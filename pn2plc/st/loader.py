@@ -1,4 +1,5 @@
-"""Load IEC projects: PLCopen XML (TC6 v2.01 / CODESYS tc6_0200) or ``.st`` text, into one AST."""
+"""Load IEC projects: PLCopen XML (TC6 v2.01 / CODESYS tc6_0200), TwinCAT 3 object files
+(``.TcPOU``... or a folder of them) or ``.st`` text, into one AST."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ import re
 from pn2plc.st import ast as A
 from pn2plc.st.errors import StError
 from pn2plc.st.parser import parse_text
+from pn2plc.st.twincat import is_twincat_file, load_twincat_bytes
 
 
 def load_project_text(text: str, name: str = "<text>") -> A.Project:
@@ -35,12 +37,25 @@ def _name_global_lists(project: A.Project, file_name: str) -> None:
             gv.name = stem
 
 
+def _files_of(path) -> list:
+    """``path`` itself, or for a folder (a TwinCAT PLC project's) its TwinCAT object files, sorted."""
+    if not os.path.isdir(path):
+        return [path]
+    found = sorted(os.path.join(folder, f) for folder, _, files in os.walk(path) for f in files
+                   if is_twincat_file(f))
+    if not found:
+        raise StError("the folder holds no TwinCAT object files (.TcPOU, .TcDUT, .TcIO, .TcGVL)",
+                      file=os.fspath(path))
+    return found
+
+
 def load_project(path_or_paths, *, keep_going: bool = False) -> A.Project:
     """Load one file or several (their declarations are merged into one project).
 
-    ``keep_going``: a PLCopen POU whose body does not parse is left out and its error kept in
+    ``keep_going``: a PLCopen POU (or TwinCAT object) whose body does not parse is left out and its error kept in
     ``project.errors`` instead of stopping the load (the checker reports every POU)."""
     paths = [path_or_paths] if isinstance(path_or_paths, (str, os.PathLike)) else list(path_or_paths)
+    paths = [found for p in paths for found in _files_of(p)]
     if not paths:
         raise StError("no input files")
     project = A.Project()
@@ -52,7 +67,9 @@ def load_project(path_or_paths, *, keep_going: bool = False) -> A.Project:
                 data = fh.read()
         except OSError as e:
             raise StError(f"cannot read: {e.strerror}", file=p) from None
-        if p.lower().endswith(".xml") or data.lstrip(b"\xef\xbb\xbf \t\r\n").startswith(b"<"):
+        if is_twincat_file(p):
+            part = load_twincat_bytes(data, name, keep_going)
+        elif p.lower().endswith(".xml") or data.lstrip(b"\xef\xbb\xbf \t\r\n").startswith(b"<"):
             from pn2plc.st.plcopen import load_plcopen_bytes
             part = load_plcopen_bytes(data, name, keep_going)
         else:

@@ -267,6 +267,7 @@ class Parser:
         ret = None
         if self.accept(":"):
             ret = self.parse_type_spec()
+        self.accept(";")  # TwinCAT writes METHOD M : BOOL;
         mvars = self.parse_var_blocks()
         body = None
         if not interface:
@@ -475,10 +476,9 @@ class Parser:
                 break
         if self.accept("AT"):
             # a located variable (%IX0.0): the address is irrelevant to the simulation
-            while not self.at(":"):
-                if self.tok.kind == "EOF":
-                    raise self.error("expected ':'")
-                self.i += 1
+            if self.tok.kind != "ADDR":
+                raise self.error(f"expected a direct address such as %IX0.0 after AT, found {self.describe()}")
+            self.i += 1
         self.expect(":", "':' and a type")
         tspec = self.parse_type_spec()
         init = None

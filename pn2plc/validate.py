@@ -39,11 +39,13 @@ def _check_program(net) -> None:
     from pn2plc.codegen.plan import plan_net
 
     # plcopen: no service library, so its types are external and meet the contract checks
-    external_interfaces(plan_net(net, library=fb_catalog(), portable=True))
+    from pn2plc.codegen.targets import get
+
+    external_interfaces(plan_net(net, library=fb_catalog(), target=get("plcopen")))
     if net.instances:  # the other targets: the shipped service FBs' pins are known
         from pn2plc.services import Library, bind_instances, codegen_catalog
 
-        plan_net(net, library={**codegen_catalog(), **fb_catalog()}, portable=False)
+        plan_net(net, library={**codegen_catalog(), **fb_catalog()}, target=get("codesys"))
         # a shipped service FB acts on the device FB its pointer names: that binding must exist
         bind_instances(Library(), dict(net.instances), library_types_only=True)
 

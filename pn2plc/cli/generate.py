@@ -16,9 +16,12 @@ def register(subparsers) -> None:
                     "file per POU), DIR/mapping.json and DIR/<net>.report.txt, all or nothing.")
     p.add_argument("net", help="net file (net.yaml, matrices, PNML)")
     p.add_argument("-o", "--output", metavar="DIR", help="output folder (default: ./build/<net name>)")
-    p.add_argument("--target", choices=("codesys", "plcopen", "st"), default="codesys")
-    p.add_argument("--style", choices=("oop", "flat"), default=None,
-                   help="code style (default: oop; flat for --target plcopen)")
+    from pn2plc.codegen import targets
+
+    p.add_argument("--target", choices=targets.target_names(), default=targets.DEFAULT,
+                   help="; ".join(f"{name}: {targets.get(name).help}" for name in targets.target_names()))
+    p.add_argument("--style", choices=(targets.OOP, targets.FLAT), default=None,
+                   help="code style (default: oop where the target has it, else flat)")
     p.add_argument("--alloc", choices=("static", "dynamic"), default="static",
                    help="oop arc storage: arrays sized at generation (static) or __NEW on the first scan")
     p.add_argument("--no-analysis", action="store_true",
@@ -54,7 +57,9 @@ def run(args) -> int:
     if args.require_proof and warnings:
         sys.stderr.write("pn2plc: --require-proof: nothing written\n")
         return 3
-    style = args.style or ("flat" if args.target == "plcopen" else "oop")
+    from pn2plc.codegen import targets
+
+    style = args.style or targets.get(args.target).default_style()
     bounds = NOT_ANALYSED if args.no_analysis else \
         place_bounds(net, max_states=args.max_states, budget=memory_budget(args))
     creation = None

@@ -37,7 +37,9 @@ def register(sub) -> None:
                         help="do not synthesize monitor places for the constraints (monitor places already "
                              "in the file stay)")
     parser.add_argument("--style", choices=("flat", "oop"), help="code style for --engine st (default flat; oop with --alloc dynamic)")
-    parser.add_argument("--target", choices=("codesys", "plcopen", "st"),
+    from pn2plc.codegen import targets
+
+    parser.add_argument("--target", choices=targets.target_names(),
                         help="the artefact --engine st executes (default st; codesys with --plant)")
     parser.add_argument("--alloc", choices=("static", "dynamic"),
                         help="allocation of the oop style for --engine st (default static)")

@@ -23,7 +23,9 @@ def register(sub) -> None:
                     "both states, its inputs written to a CSV that 'pn2plc simulate --inputs' replays), 4 "
                     "when --exhaustive stopped at a limit before it finished.")
     parser.add_argument("net", help="net.yaml or .pnml file")
-    parser.add_argument("--target", choices=("codesys", "plcopen", "st"), default="codesys",
+    from pn2plc.codegen import targets
+
+    parser.add_argument("--target", choices=targets.target_names(), default=targets.DEFAULT,
                         help="the artefact to execute (default codesys: the PLCopen XML file itself)")
     parser.add_argument("--style", choices=STYLES + ("all",), default="all",
                         help="code style (default: all the styles the target and --alloc have)")
@@ -42,6 +44,10 @@ def register(sub) -> None:
                         help="state limit of --exhaustive (default 10000)")
     add_memory_option(parser)
     parser.add_argument("--dt", default="10ms", metavar="DURATION", help="scan period (default 10ms)")
+    parser.add_argument("--executor", choices=("embedded", "native"), default="embedded",
+                        help="what runs the emitted code: embedded (pn2plc's IEC runtime, the default) or native "
+                             "(compiled by matiec's iec2c and gcc; the iec and plcopen targets)")
+    add_native_options(parser)
     parser.add_argument("--junit", metavar="FILE", help="also write a JUnit XML report")
     parser.add_argument("--counterexample", metavar="FILE",
                         help="where a divergence's inputs go (default <net>.counterexample.csv next to the "
@@ -61,7 +67,9 @@ def variants(args, dt_ms: int) -> list:
     elif args.alloc == "dynamic":
         styles = ("oop",)  # the flat style allocates nothing
     else:
-        styles = STYLES
+        from pn2plc.codegen import targets
+
+        styles = tuple(s for s in STYLES if s in targets.get(args.target).styles())
     return [Options(target=args.target, style=s, alloc=args.alloc, dt_ms=dt_ms) for s in styles]
 
 

@@ -36,15 +36,15 @@ from pathlib import Path
 import orjson
 
 from pn2plc.codegen import iec
-from pn2plc.codegen.names import IDENTIFIER_LIMITS, comment_text, file_stem, too_long
+from pn2plc.codegen import targets
+from pn2plc.codegen.names import comment_text, file_stem, too_long
 from pn2plc.codegen.oop import ALLOC_FAULT
 from pn2plc.codegen.plan import NetPlan, plan_net
 from pn2plc.codegen.program import build_program
 from pn2plc.errors import Pn2plcError
 from pn2plc.source_date import source_date
 
-TARGETS = ("codesys", "plcopen", "st")
-STYLES = ("oop", "flat")
+STYLES = (targets.OOP, targets.FLAT)
 ALLOCS = ("static", "dynamic")
 MAPPING_FORMAT = 1
 # fileHeader/@creationDateTime when SOURCE_DATE_EPOCH is not set: fixed, so output is reproducible.
@@ -124,23 +124,22 @@ def creation_datetime(options: GenerateOptions) -> str:
 
 
 def _check(options: GenerateOptions):
-    if options.target not in TARGETS:
-        raise Pn2plcError(f"unknown target {options.target!r} (expected {', '.join(TARGETS)})")
+    target = targets.get(options.target)
     if options.style not in STYLES:
         raise Pn2plcError(f"unknown style {options.style!r} (expected {', '.join(STYLES)})")
     if options.alloc not in ALLOCS:
         raise Pn2plcError(f"unknown alloc {options.alloc!r} (expected {', '.join(ALLOCS)})")
-    if options.target == "plcopen" and options.style != "flat":
-        raise Pn2plcError("the plcopen target has no OOP extensions: use --style flat")
+    target.check(options.style)
     if options.alloc == "dynamic" and options.style != "oop":
         raise Pn2plcError("--alloc dynamic applies to the oop style only")
+    return target
 
 
 def build_project(net, options: GenerateOptions) -> tuple[iec.Project, NetPlan, dict]:
     """The IEC model of the whole output (no rendering yet) and the mapping."""
     from pn2plc.codegen.library import fb_catalog
 
-    _check(options)
+    target = _check(options)
     from pn2plc.codegen.bounds import PlaceBounds, place_bounds
 
     bounds = options.bounds
@@ -151,12 +150,13 @@ def build_project(net, options: GenerateOptions) -> tuple[iec.Project, NetPlan, 
     elif bounds is not None and not isinstance(bounds, dict):
         raise Pn2plcError("bounds must be a {place: bound} mapping, PlaceBounds, 'auto' or None")
     catalog = fb_catalog()
-    services = _service_library(options)
+    services = _service_library(target)
     if services is not None:
         from pn2plc.services import bind_instances, codegen_catalog
 
         catalog = {**codegen_catalog(services), **catalog}
-    plan = plan_net(net, bounds=bounds, library=catalog, portable=options.target == "plcopen")
+    plan = plan_net(net, bounds=bounds, library=catalog, target=target)
+    target.check_plan(plan)
     if services is not None:  # a shipped service FB acts on the device FB its pointer names
         bind_instances(services, dict(net.instances), library_types_only=True)
     header = header_text(net, plan, options)
@@ -179,7 +179,7 @@ def build_project(net, options: GenerateOptions) -> tuple[iec.Project, NetPlan, 
     interfaces = ()
     if services is not None:  # service FBs and device FBs described by specs (library/silos, ...)
         wanted = sorted({t for t in shipped if t in services}, key=str.upper)
-        interfaces, service_pous = services.units(wanted, form="sfc" if options.target == "codesys" else "st")
+        interfaces, service_pous = services.units(wanted, form=target.service_form)
         lib_pous = tuple(lib_pous) + tuple(service_pous)
     have = {d.name.upper() for d in data_types} | {p.name.upper() for p in pous}
     data_types = tuple(data_types) + tuple(d for d in lib_types if d.name.upper() not in have)
@@ -188,12 +188,12 @@ def build_project(net, options: GenerateOptions) -> tuple[iec.Project, NetPlan, 
     return project, plan, mapping
 
 
-def _service_library(options: GenerateOptions):
+def _service_library(target):
     """The shipped service-FB library, for targets that can carry it.
 
-    Service FBs need methods, interfaces and POINTER TO; the portable ``plcopen``
-    target has none of them, so there the FB types stay external."""
-    if options.target == "plcopen":
+    Service FBs need methods, interfaces and POINTER TO; on a target without them
+    (``service_form`` None) the FB types stay external."""
+    if target.service_form is None:
         return None
     from pn2plc.services import Library
 
@@ -226,21 +226,8 @@ def _generate(net, options: GenerateOptions) -> GeneratedProject:
     from pn2plc import __version__
 
     name, digest = source_digest(net)
-    if options.target == "st":
-        from pn2plc.codegen.emit_st import body_offset, emit
-
-        texts = emit(project)
-        files = {k: v.encode("utf-8") for k, v in texts.items()}
-        program_file = f"{plan.program}.st"
-        first_line = body_offset(project.pou(plan.program), project.header)
-    else:
-        from pn2plc.codegen.emit_xml import emit
-
-        data = emit(project, vendor=options.target == "codesys", creation=creation_datetime(options),
-                     product_version=options.product_version)
-        program_file = f"{file_stem(net.name)}.xml"
-        files = {program_file: data}
-        first_line = 1
+    target = targets.get(options.target)
+    files, program_file, first_line = target.emit(project, plan, options)
     full = {
         "format": MAPPING_FORMAT,
         "generator": f"pn2plc {__version__}",
@@ -259,6 +246,7 @@ def _generate(net, options: GenerateOptions) -> GeneratedProject:
         "places": mapping["places"],
         "transitions": mapping["transitions"],
         "instances": mapping["instances"],
+        **target.mapping_extra(plan, options),
     }
     warnings = generation_warnings(net, project.pou(plan.program), options.target)
     report = report_text(net, plan, options, files, warnings)
@@ -268,7 +256,7 @@ def _generate(net, options: GenerateOptions) -> GeneratedProject:
 
 def generation_warnings(net, program: iec.Pou, target: str) -> tuple:
     """What the user should hear about the generated code: an empty net, and identifiers
-    longer than the target's documented limit (see IDENTIFIER_LIMITS)."""
+    longer than the target's documented limit (its ``identifier_limit``)."""
     warnings = []
     if not net.places:
         warnings.append("the net has no places: the program keeps no marking (its place arrays are "
@@ -281,9 +269,10 @@ def generation_warnings(net, program: iec.Pou, target: str) -> tuple:
             names.append(variable.name)
             if isinstance(variable.type, iec.Derived):
                 names.append(variable.type.name)
-    for name in too_long(names, target):
+    limit = targets.get(target).identifier_limit
+    for name in too_long(names, limit):
         warnings.append(f"identifier {name} is {len(name)} characters long, over the "
-                        f"{IDENTIFIER_LIMITS[target]}-character limit of the {target} target; shorten the "
+                        f"{limit}-character limit of the {target} target; shorten the "
                         f"name it comes from")
     return tuple(warnings)
 

@@ -35,21 +35,10 @@ QUERYINTERFACE QUERYPOINTER UNI XSTRING BIT
 
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
-# The longest identifier each target's tools document, in characters (None: no documented limit).
-# IEC 61131-3 leaves the maximum to the implementation (it only requires six significant characters).
-# - codesys, st (CODESYS-flavoured ST): CODESYS Development System help, "Identifier Designation":
-#   "The length of an identifier is unlimited"; Beckhoff TwinCAT 3 PLC, "Identifier": "There is no
-#   limit to the length of an identifier". matiec (Beremiz, OpenPLC) documents no limit either.
-# - plcopen (the portable target): 125, Siemens TIA Portal's limit for a block name with its
-#   namespace (SIMATIC AX "AX2TIA" manual, "Maximum name length for namespace and blocks"; TIA
-#   Portal tag names allow 128), the smallest documented by a current vendor; pn2plc has no source
-#   for older tools' smaller limits.
-IDENTIFIER_LIMITS = {"codesys": None, "st": None, "plcopen": 125}
-
-
-def too_long(names, target: str) -> list[str]:
-    """The distinct ``names`` longer than the identifier limit of ``target``, in first-seen order."""
-    limit = IDENTIFIER_LIMITS[target]
+def too_long(names, limit: int | None) -> list[str]:
+    """The distinct ``names`` longer than ``limit`` (a target's ``identifier_limit``; None: no
+    limit), in first-seen order. IEC 61131-3 leaves the maximum to the implementation (it only
+    requires six significant characters); each target documents its tools' limit and source."""
     if limit is None:
         return []
     return [name for name in dict.fromkeys(names) if len(name) > limit]

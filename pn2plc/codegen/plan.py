@@ -202,22 +202,25 @@ def _typo(value, instances: dict) -> str:
     return did_you_mean(value, instances) if isinstance(value, str) and "#" not in value else ""
 
 
-def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
+def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
     """Decide names, interface and bindings for the coordination program of ``net``.
 
-    Pointer bindings are CODESYS pointers (``ADR``, ``POINTER TO``) in the instance
-    initialisers. ``portable`` (the plcopen target) writes what IEC 61131-3 ed. 2
-    compilers such as matiec (Beremiz, OpenPLC) accept: ed. 3 references (``REF``,
-    ``REF_TO``) that the program assigns every scan, since matiec has no reference
-    initialisers, and one TON per timed transition, since it has no arrays of FB
-    instances; standard FBs' pins are spelled the standard's way, not CODESYS'.
+    ``target`` (a :class:`pn2plc.codegen.targets.Target`, default codesys) gives the
+    dialect's traits: how a pointer binding is written (``ADR``/``POINTER TO`` or
+    ``REF``/``REF_TO``), whether it may sit in an instance initialiser or the program
+    assigns it every scan, an ARRAY OF TON or one TON per timed transition, and how
+    standard FBs' pins are spelled.
 
     What the net asks that no program can do is a ModelError naming the element
     and the key of the value (pn2plc.validate runs this for every command)."""
-    address_operator = "REF" if portable else "ADR"
+    if target is None:
+        from pn2plc.codegen.targets import DEFAULT, get
+
+        target = get(DEFAULT)
+    address_operator = target.pointer_operator
     library = library or {}
     instances_spec = dict(net.instances or {})
-    namer = Namer(PROGRAM_RESERVED + (timer_names(net) if portable else ()) + LIBRARY_NAMES)
+    namer = Namer(PROGRAM_RESERVED + (timer_names(net) if target.scalar_timers() else ()) + LIBRARY_NAMES)
     prog = program_name(net)
     if namer.taken(prog):
         prog = prog + "_PRG"
@@ -241,7 +244,7 @@ def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
         fb_types.add(spec["type"].upper())
         namer.reserve(spec["type"])
     pins_of = {original: FbPins(spec["type"], standard_fb(spec["type"]), library.get(spec["type"].upper()),
-                               not portable) for original, spec in instances_spec.items()}
+                               target.vendor_pins) for original, spec in instances_spec.items()}
     # FB instances first: their names appear in request/event paths the user wrote.
     inst_names: dict[str, str] = {original: namer.unique(original, "FB") for original in instances_spec}
 
@@ -390,7 +393,7 @@ def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
             bindings.append((pin, text, key))
         _check_pin_uses(original, call, bindings, inst_requests[original], set(read_pins.get(original, {})))
         bindings = [(pin, text) for pin, text, _key in bindings]
-        in_initialiser = [(p, v) for p, v in bindings if not (portable and p in pointers)]
+        in_initialiser = [(p, v) for p, v in bindings if target.pointer_initialisers or p not in pointers]
         initial = "(" + ", ".join(f"{p} := {v}" for p, v in in_initialiser) + ")" if in_initialiser else None
         outputs = (lib or {}).get("outputs")
         holds = []
@@ -450,8 +453,8 @@ def plan_net(net, bounds=None, library=None, portable: bool = False) -> NetPlan:
         request_is_output=request_is_output, request_pins=request_pins, fault_index=fault_index,
         instances=instances, marking_type=mtype, marking_limit=limit, overflow_guard=guard, phases=phases,
         group_of=group_of, consumers=consumers, timer_index=timer_index, on_rise=on_rise, on_fall=on_fall,
-        hold_count=hold_count, namer=namer, pointers_in_body=portable,
-        pointer_type="REF_TO" if portable else "POINTER TO", scalar_timers=portable, switched=frozenset(p for p in range(len(net.places)) if is_switched(net, p)))
+        hold_count=hold_count, namer=namer, pointers_in_body=not target.pointer_initialisers,
+        pointer_type=target.pointer_type, scalar_timers=target.scalar_timers(), switched=frozenset(p for p in range(len(net.places)) if is_switched(net, p)))
 
 
 def is_switched(net, p: int) -> bool:

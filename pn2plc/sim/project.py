@@ -2,8 +2,8 @@
 
 ``pn2plc.codegen.generate`` emits the coordination program together with the FB
 types of the net's ``instances`` that the shipped service library knows (DFBs,
-OFBs, the SUSPEND_AND_RESET interface); the codesys target carries the ECSFCs
-as SFC bodies, the st target their ST translation.
+OFBs, the SUSPEND_AND_RESET interface) on the targets whose ``service_form`` is
+set: codesys carries the ECSFCs as SFC bodies, st their ST translation.
 """
 
 from __future__ import annotations
@@ -14,7 +14,6 @@ from pn2plc.codegen import iec
 from pn2plc.errors import Pn2plcError
 from pn2plc.services.library import Library, bind_instances
 
-TARGET_FORMS = {"codesys": "sfc", "st": "st"}
 
 
 @dataclass
@@ -43,8 +42,11 @@ def service_table(library: Library, instances: dict) -> dict:
 def emit_project(net, *, target: str = "codesys", style: str = "oop", library: Library | None = None,
                  creation: str | None = None) -> EmittedProject:
     """What ``pn2plc generate`` writes for ``net`` (service FBs included), plus the service table."""
-    if target not in TARGET_FORMS:
-        raise Pn2plcError(f"the closed loop runs the codesys or st target, not {target!r}")
+    from pn2plc.codegen.targets import closed_loop_targets
+
+    if target not in closed_loop_targets():
+        raise Pn2plcError(f"the closed loop runs a target that carries the service FBs "
+                          f"({' or '.join(closed_loop_targets())}), not {target!r}")
     from pn2plc.codegen import generate
 
     library = library or Library()

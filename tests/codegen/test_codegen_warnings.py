@@ -6,7 +6,7 @@ import pytest
 
 from pn2plc.cli import main
 from pn2plc.codegen import generate
-from pn2plc.codegen.names import IDENTIFIER_LIMITS
+from pn2plc.codegen import targets
 from pn2plc.model import PetriNet, Place, Transition
 
 
@@ -33,7 +33,8 @@ def test_generate_prints_the_empty_net_warning(tmp_path, capsys):
 
 
 def test_the_limits_are_the_documented_ones():
-    assert IDENTIFIER_LIMITS == {"codesys": None, "st": None, "plcopen": 125}
+    limits = {name: targets.get(name).identifier_limit for name in ("codesys", "st", "plcopen")}
+    assert limits == {"codesys": None, "st": None, "plcopen": 125}
 
 
 @pytest.mark.parametrize("length, warned", [(125, False), (126, True)])

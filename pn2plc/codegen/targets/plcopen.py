@@ -1,0 +1,39 @@
+"""``--target plcopen``: plain PLCopen TC6 v2.01 XML, no vendor data, no OOP.
+
+What IEC 61131-3 ed. 2 compilers such as matiec (Beremiz, OpenPLC) accept: ed. 3
+references (``REF``, ``REF_TO``) that the program assigns every scan (matiec has
+no reference initialisers), one TON per timed transition (no arrays of FB
+instances), standard FB pins spelled the standard's way."""
+
+from __future__ import annotations
+
+from pn2plc.codegen.targets.base import Target, register
+
+
+@register
+class Plcopen(Target):
+    name = "plcopen"
+    help = "portable PLCopen TC6 XML (flat style only; Beremiz, OpenPLC, other TC6 importers)"
+    oop = False
+    pointer_operator = "REF"
+    pointer_type = "REF_TO"
+    pointer_initialisers = False
+    fb_arrays = False
+    vendor_pins = False
+    service_form = None
+    container = "xml"
+    # Siemens TIA Portal's limit for a block name with its namespace (SIMATIC AX "AX2TIA" manual,
+    # "Maximum name length for namespace and blocks"; TIA Portal tag names allow 128), the smallest
+    # documented by a current vendor; pn2plc has no source for older tools' smaller limits.
+    identifier_limit = 125
+
+    @classmethod
+    def emit(cls, project, plan, options):
+        from pn2plc.codegen.emit_xml import emit
+        from pn2plc.codegen.generate import creation_datetime
+        from pn2plc.codegen.names import file_stem
+
+        data = emit(project, vendor=False, creation=creation_datetime(options),
+                    product_version=options.product_version)
+        name = f"{file_stem(project.name)}.xml"
+        return {name: data}, name, 1

@@ -66,7 +66,37 @@ def memory_size_bytes(text: str) -> int:
     value = int(float(match.group(1)) * unit)
     if value < 1024 ** 2:
         raise ValueError(f"{text!r} is below the smallest budget, 1MiB")
+    available = memory_available()
+    if available is not None and value > available:
+        # the search would be killed by the system long before it stopped at its budget
+        raise ValueError(f"{text!r} is more than the {format_size(available)} of memory this process can have "
+                         f"(choose at most that, with a margin for the interpreter)")
     return value
+
+
+def memory_available() -> int | None:
+    """The most memory this process can have: physical RAM, a cgroup (container) limit and an
+    address-space rlimit, whichever is smallest; None where none can be read."""
+    import os
+    import resource
+
+    limits = []
+    try:
+        limits.append(os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE"))
+    except (ValueError, OSError, AttributeError):  # not a POSIX system that reports it
+        pass
+    for cgroup in ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"):
+        try:
+            with open(cgroup) as f:
+                text = f.read().strip()
+        except OSError:
+            continue
+        if text.isdigit() and int(text) < 2 ** 60:  # "max" or a huge number: no limit
+            limits.append(int(text))
+    soft, _ = resource.getrlimit(resource.RLIMIT_AS)
+    if soft != resource.RLIM_INFINITY:
+        limits.append(soft)
+    return min(limits) if limits else None
 
 
 def format_size(nbytes: int) -> str:

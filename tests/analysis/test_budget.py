@@ -75,3 +75,27 @@ def test_analyze_and_synthesize_take_the_budget(capsys, tmp_path):
                       constraints=[Constraint("never_b", {"b": 1}, 0)]), small)
     code = main(["synthesize", str(small), "--max-memory", "8MiB", "--json"])
     assert json.loads(capsys.readouterr().out)["memory_limit"] == 8 * 1024 ** 2 and code == 0
+
+
+def test_a_budget_beyond_the_memory_the_process_can_have_is_refused(monkeypatch, tmp_path, capsys):
+    import pn2plc.analysis.budget as budget
+
+    monkeypatch.setattr(budget, "memory_available", lambda: 4 * 1024 ** 3)
+    with pytest.raises(Pn2plcError, match=r"'8GiB' is more than the 4GiB of memory this process can have"):
+        parse_memory_size("8GiB")
+    assert parse_memory_size("4GiB") == 4 * 1024 ** 3
+    net = tmp_path / "net.yaml"
+    net.write_text("name: n\nplaces: [{name: p, marking: 1}]\ntransitions: [{name: t, pre: {p: 1}}]\n")
+    with pytest.raises(SystemExit) as stop:
+        main(["analyze", str(net), "--max-memory", "1TiB"])
+    assert stop.value.code == 2
+    assert "'1TiB' is more than the 4GiB" in capsys.readouterr().err
+
+
+def test_the_memory_available_is_at_most_the_machine_s_own():
+    import pn2plc.analysis.budget as budget
+
+    with open("/proc/meminfo") as f:  # the kernel's own count, read independently
+        total = next(int(line.split()[1]) * 1024 for line in f if line.startswith("MemTotal:"))
+    available = budget.memory_available()
+    assert available is not None and 64 * 1024 ** 2 < available <= total

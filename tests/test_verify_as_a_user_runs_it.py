@@ -422,3 +422,17 @@ def test_random_traces_wait_out_a_standard_timer_as_they_wait_out_a_timed_transi
     done = cli("verify", net, "--style", "flat", cwd=tmp_path)
     assert done.returncode == 0, done.stdout + done.stderr
     assert "coverage: 2/2 transitions fired" in done.stdout  # a 200-scan trace (2 s) never saw T1.Q
+
+
+def test_a_check_in_which_nothing_fired_says_it_proves_little(tmp_path, capsys):
+    from pn2plc.cli import main
+
+    dead = tmp_path / "dead.yaml"  # t needs a token in a, which never comes
+    dead.write_text("name: dead\nplaces: [{name: a, marking: 0}, {name: b, marking: 1}]\n"
+                    "transitions: [{name: t, pre: {a: 1}, post: {b: 1}}]\n")
+    assert main(["verify", str(dead), "--runs", "2", "--scans", "5", "--style", "flat"]) == 0
+    captured = capsys.readouterr()
+    assert "coverage: 0/1 transitions fired (never fired: t)" in captured.out
+    assert "warning: no transition fired in any trace: both engines only idled" in captured.err
+    assert main(["verify", str(SILOS), "--runs", "1", "--scans", "200", "--style", "flat"]) == 0
+    assert "no transition fired" not in capsys.readouterr().err

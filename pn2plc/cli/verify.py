@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shlex
+import sys
 from pathlib import Path
 
 from pn2plc.cli.common import add_memory_option, duration_ms, load, memory_budget, out, positive_int, supervised
@@ -104,6 +105,10 @@ def run(args) -> int:
         out(f"{net.name}: {options.describe()}{executor}: {what}: {result.cases} cases, {verdict} "
             f"({result.seconds:.1f} s)")
         out(f"  {result.coverage(net)}")
+        if not result.fired and net.transitions:
+            sys.stderr.write(f"pn2plc: warning: no transition fired in any {'state' if args.exhaustive else 'trace'}: "
+                             "both engines only idled, which proves little (is the net dead at its initial "
+                             "marking? `pn2plc analyze` shows its deadlocks)\n")
         note = None if args.exhaustive else delay_note(net, dt_ms, result.scans)
         if note:
             out(f"  note: {note}")

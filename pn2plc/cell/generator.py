@@ -1,0 +1,69 @@
+"""Random cells for tests and benchmarks: k tasks, m resource types, v instances each, random links.
+
+Every resource type is a machine with a service part (idle, busy, working,
+with a timed or immediate start of its work) and, for some types, a second
+part that the work warms up and an internal event cools down again (two
+concurrent parts, as the thesis' arms have). Every task acquires a random
+selection of resource types (a random number of instances of each), runs a
+service on some of them, releases them in a random order and starts again.
+The text is cell.yaml, so a generated cell goes through the same reader.
+"""
+
+from __future__ import annotations
+
+import random
+
+
+def random_cell_yaml(tasks: int, resource_types: int, instances: int, *, seed: int = 0,
+                     max_acquired: int = 3, max_count: int = 2, task_instances: int = 1,
+                     two_parts: float = 0.5, timed: float = 0.3) -> str:
+    rng = random.Random(seed)
+    lines = [f"name: random_k{tasks}_m{resource_types}_v{instances}_s{seed}", "resources:"]
+    for j in range(resource_types):
+        name = f"R{j}"
+        parted = rng.random() < two_parts
+        states = ["idle", "busy", "working"] + (["cold", "warm"] if parted else [])
+        initial = ["idle"] + (["cold"] if parted else [])
+        start = f", after: T#{rng.randint(1, 5)}s" if rng.random() < timed else ""
+        lines += [f"  - name: {name}", "    kind: discrete", f"    states: [{', '.join(states)}]",
+                  f"    initial: [{', '.join(initial)}]", "    requests: [acq, run, rel]",
+                  "    completions: [done]", "    transitions:",
+                  "      - {from: idle, when: acq, to: busy}",
+                  f"      - {{from: busy, when: run{start}, to: working}}",
+                  "      - {from: working, when: done, to: busy}",
+                  "      - {from: busy, when: rel, to: idle}"]
+        if parted:
+            lines += ["      - {from: cold, when: run, to: warm}", "      - {from: warm, when: cool, to: cold}"]
+    lines.append("tasks:")
+    for i in range(tasks):
+        chosen = rng.sample(range(resource_types), rng.randint(1, min(max_acquired, resource_types)))
+        counts = {j: rng.randint(1, min(max_count, instances)) for j in chosen}
+        phases, rows, links, requests, completions = ["ready"], [], [], [], []
+
+        def go(event, kind):
+            target = f"s{len(phases)}"
+            rows.append(f"      - {{from: {phases[-1]}, when: {event}, to: {target}}}")
+            phases.append(target)
+            (requests if kind == "request" else completions).append(event)
+
+        for j in chosen:
+            go(f"acq_{j}", "request")
+            links.append(f"      - {{event: acq_{j}, resource: R{j}, count: {counts[j]}, role: acquire, as: acq}}")
+            if rng.random() < 0.7:
+                go(f"run_{j}", "request")
+                links.append(f"      - {{event: run_{j}, resource: R{j}, count: {counts[j]}, as: run}}")
+                go(f"done_{j}", "completion")
+                links.append(f"      - {{event: done_{j}, resource: R{j}, count: {counts[j]}, as: done}}")
+        for j in rng.sample(chosen, len(chosen)):
+            go(f"rel_{j}", "request")
+            links.append(f"      - {{event: rel_{j}, resource: R{j}, count: {counts[j]}, role: release, as: rel}}")
+        rows.append(f"      - {{from: {phases[-1]}, when: again, to: ready}}")
+        lines += [f"  - name: T{i}", f"    phases: [{', '.join(phases)}]", "    initial: ready",
+                  f"    requests: [{', '.join(requests)}]", f"    completions: [{', '.join(completions)}]",
+                  "    transitions:", *rows, "    links:", *links]
+    lines.append("instances:")
+    for j in range(resource_types):
+        lines.append(f"  R{j}: [{', '.join(f'r{j}_{n}' for n in range(instances))}]")
+    for i in range(tasks):
+        lines.append(f"  T{i}: [{', '.join(f't{i}_{n}' for n in range(task_instances))}]")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,212 @@
+"""Random cells: the unfolded net behaves as the merged coloured model, simulated directly here.
+
+The simulator below works on the cell description itself, not on the merge:
+a resource instance is the list of states of its parts, a task instance its
+phase and the instances it holds. A task row fires with a choice of instances
+for each link (the held ones, or any ``count`` of them), and each instance
+involved reacts as a maximal step: every part that has rows on the event
+takes one of them (or stays, when its state has no row on the event), and at
+least one part moves. Its reachable graph must be the net's, marking for
+marking and firing for firing, and every dead state must be reported.
+"""
+
+import itertools
+from collections import Counter
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from pn2plc.analysis.reachability import explore
+from pn2plc.cell import parse_cell_yaml
+from pn2plc.cell.build import build_cell
+from pn2plc.cell.deadlocks import find_deadlocks
+from pn2plc.cell.generator import random_cell_yaml
+
+
+class Simulator:
+    def __init__(self, cell):
+        self.cell = cell
+        self.inst = cell.instances
+
+    def initial(self):
+        resources = tuple((r.name, i, tuple(sorted(r.initial))) for r in self.cell.resources
+                          for i in self.inst.get(r.name, ()))
+        tasks = tuple((t.name, i, t.initial, ()) for t in self.cell.tasks for i in self.inst.get(t.name, ()))
+        return resources, tasks
+
+    def _parts(self, resource, state_list):
+        """part index -> current state (a timing state belongs to its row's part)."""
+        out = {}
+        for s in state_list:
+            base = s.split("|")[0]
+            for k, comp in enumerate(resource.components):
+                if base in comp:
+                    out[k] = s
+        return out
+
+    def reactions(self, resource, event, states):
+        parts = self._parts(resource, states)
+        options, any_rows = [], False
+        for k, comp in enumerate(resource.components):
+            rows = [r for r in resource.rows for alt in r.alternatives
+                    if alt.events == (event,) and r.source in comp]
+            if not rows:
+                continue
+            any_rows = True
+            here = parts[k]
+            firing = [r for r in rows if r.source == here and all(
+                self._holds(resource.name, test, states) for alt in r.alternatives
+                if alt.events == (event,) for test in alt.tests)]
+            if firing:
+                options.append([(k, r) for r in firing])
+            elif not any(r.source == here for r in rows):
+                options.append([(k, None)])
+            else:
+                return []
+        out = []
+        for combo in itertools.product(*options):
+            if any(r is not None for _, r in combo):
+                new = dict(parts)
+                for k, r in combo:
+                    if r is not None:
+                        new[k] = f"{r.source}|{r.index}" if r.delay_ms else r.target
+                out.append(tuple(sorted(new.values())))
+        return out if any_rows else []
+
+    def _holds(self, own, test, states):
+        block, state = test
+        assert block == own  # the generated cells only test their own states
+        return state in states
+
+    def successors(self, marking):
+        resources, tasks = marking
+        rstate = {(r, i): s for r, i, s in resources}
+        out = []
+        for n, (tname, ti, phase, held) in enumerate(tasks):
+            task = self.cell.block(tname)
+            held_map = dict(held)
+            for row in task.rows:
+                if row.source != phase:
+                    continue
+                for alt in row.alternatives:
+                    event = alt.events[0] if alt.events else None
+                    links = task.links_of(event) if event else ()
+                    choices = [[held_map[l.resource]] if l.resource in held_map and l.role != "acquire"
+                               else list(itertools.combinations(self.inst[l.resource], l.count)) for l in links]
+                    for subsets in itertools.product(*choices):
+                        involved = [(l, i) for l, s in zip(links, subsets) for i in s]
+                        reacts = [[((l.resource, i), new) for new in self.reactions(
+                            self.cell.resource(l.resource), l.resource_event, rstate[(l.resource, i)])]
+                            for l, i in involved]
+                        after = dict(held_map)
+                        for l, s in zip(links, subsets):
+                            if l.role == "acquire":
+                                after[l.resource] = s
+                            elif l.role == "release":
+                                del after[l.resource]
+                        for combo in itertools.product(*reacts):
+                            new_r = dict(rstate)
+                            new_r.update(dict(combo))
+                            new_tasks = list(tasks)
+                            new_tasks[n] = (tname, ti, row.target, tuple(sorted(after.items())))
+                            out.append((tuple((r, i, new_r[(r, i)]) for r, i, _ in resources), tuple(new_tasks)))
+        linked = {(l.resource, l.resource_event) for t in self.cell.tasks for l in t.links}
+        for n, (rname, ri, states) in enumerate(resources):
+            resource = self.cell.resource(rname)
+            events = {alt.events[0] for r in resource.rows for alt in r.alternatives
+                      if alt.events and alt.events[0] not in resource.requests
+                      and (rname, alt.events[0]) not in linked}
+            for event in sorted(events):
+                for new in self.reactions(resource, event, states):
+                    new_r = list(resources)
+                    new_r[n] = (rname, ri, new)
+                    out.append((tuple(new_r), tasks))
+            for s in states:  # a timed row ends
+                if "|" in s:
+                    row = resource.rows[int(s.split("|")[1])]
+                    new_r = list(resources)
+                    new_r[n] = (rname, ri, tuple(sorted([x for x in states if x != s] + [row.target])))
+                    out.append((tuple(new_r), tasks))
+        return out
+
+
+def _marking(built, state):
+    """The simulator's state as the net's marking, through the map's names."""
+    places = built.unfolding.cell_map["places"]
+    by_meaning = {}
+    for name, info in places.items():
+        if info["kind"] == "phase":
+            key = (info["block"], info["instance"], info["phase"],
+                   tuple(sorted((r, tuple(i)) for r, i in info["holds"].items())))
+        elif info["kind"] == "state":
+            key = (info["block"], info["instance"], info["state"])
+        else:
+            row = int(info["row_delay"].split(".r")[1].split(".")[0]) - 1
+            source = built.cell.resource(info["block"]).rows[row].source
+            key = (info["block"], info["instance"], f"{source}|{row}")
+        by_meaning[key] = name
+    resources, tasks = state
+    marked = Counter()
+    for r, i, states in resources:
+        for s in states:
+            marked[by_meaning[(r, i, s)]] += 1
+    for t, i, phase, held in tasks:
+        marked[by_meaning[(t, i, phase, held)]] += 1
+    return tuple(sorted(marked.items()))
+
+
+def _net_graph(built, result):
+    names = built.net.place_names
+
+    def marking(s):
+        return tuple(sorted((names[p], int(v)) for p, v in enumerate(result.markings[s]) if v))
+
+    edges = Counter((marking(int(s)), marking(int(d))) for s, d in zip(result.src, result.dst))
+    return {marking(s) for s in range(result.states)}, edges
+
+
+cells = st.builds(lambda k, m, v, seed, ti: random_cell_yaml(k, m, v, seed=seed, max_count=2, task_instances=ti),
+                  st.integers(1, 3), st.integers(1, 3), st.integers(1, 2), st.integers(0, 10_000), st.integers(1, 2))
+
+
+@settings(max_examples=25)
+@given(cells)
+def test_unfolding_equals_direct_coloured_simulation(text):
+    built = build_cell(parse_cell_yaml(text, "random.yaml"))
+    result = explore(built.net, max_states=20_000)
+    if not result.complete:
+        return
+    simulator = Simulator(built.cell)
+    start = simulator.initial()
+    seen, frontier, edges, dead = {start}, [start], Counter(), []
+    while frontier:
+        state = frontier.pop()
+        following = simulator.successors(state)
+        if not following:
+            dead.append(state)
+        for nxt in following:
+            edges[(_marking(built, state), _marking(built, nxt))] += 1
+            if nxt not in seen:
+                seen.add(nxt)
+                frontier.append(nxt)
+    states, net_edges = _net_graph(built, result)
+    assert {_marking(built, s) for s in seen} == states
+    assert edges == net_edges
+    report = find_deadlocks(built, max_states=20_000)
+    assert len(report.deadlocks) + report.terminations == len(dead)
+    blocked = {frozenset((t, i, p) for t, i, p, _ in s[1] if built.cell.block(t).rows) for s in dead}
+    assert {frozenset((v.task, v.instance, v.phase) for v in d.tasks) for d in report.deadlocks} <= blocked
+
+
+def test_generated_cells_deadlock_and_are_reported():
+    """Two tasks taking two machines in opposite orders: the generator finds such a cell, and the report
+    names the circular wait (the property above checks the count on every random cell)."""
+    for seed in range(200):
+        text = random_cell_yaml(2, 2, 1, seed=seed, max_acquired=2, two_parts=0.0, timed=0.0)
+        built = build_cell(parse_cell_yaml(text, "random.yaml"))
+        report = find_deadlocks(built)
+        if report.deadlocks:
+            break
+    else:
+        raise AssertionError("no deadlocking cell among 200 seeds")
+    assert report.deadlocks[0].circular_wait

@@ -202,17 +202,12 @@ def _service_library(target):
 
 def generate(net, target: str = "codesys", style: str = "oop", alloc: str = "static", **more) -> GeneratedProject:
     """Generate the code of ``net`` for one target (see GenerateOptions for ``more``)."""
-    import gc
+    from pn2plc.gc_pause import paused_gc
 
     # Generation allocates millions of small objects that all stay alive until the
     # end; the cyclic collector would rescan them again and again (superlinear time).
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
+    with paused_gc():
         return _generate(net, GenerateOptions(target=target, style=style, alloc=alloc, **more))
-    finally:
-        if was_enabled:
-            gc.enable()
 
 
 def _generate(net, options: GenerateOptions) -> GeneratedProject:

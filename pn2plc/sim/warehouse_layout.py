@@ -51,11 +51,14 @@ class Layout:
         return [a for a, b in self.arcs if b == name]
 
     def downstream(self, name: str) -> list:
+        """Downstream neighbours in TO_k order; a diverter's side exit is TO_2 (TO_1 None when it has no other)."""
         node = self.node(name)
         out = [b for a, b in self.arcs if a == name]
-        if node.divert_to is not None:  # the side exit is TO_2
+        if node.divert_to is not None:
             out.remove(node.divert_to)
-            out.insert(min(1, len(out)), node.divert_to)
+            if not out:
+                out.append(None)
+            out.insert(1, node.divert_to)
         return out
 
     def fb_data(self, name: str, pitch: bool = True) -> dict:
@@ -66,7 +69,7 @@ class Layout:
         for k, other in enumerate(self.upstream(name), 1):
             data[f"FROM_{k}"] = ids[other].id
         for k, other in enumerate(self.downstream(name), 1):
-            data[f"TO_{k}"] = ids[other].id
+            data[f"TO_{k}"] = 0 if other is None else ids[other].id
         if node.type == "diverter":
             data["DIVERT_AT"] = node.divert_at
         if node.type == "elevator" and pitch:

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pn2plc.model import TIMED, UNCONTROLLABLE, CONTROLLABLE, PetriNet, Place, Transition
+from pn2plc.model import CONTROLLABLE, TIMED, UNCONTROLLABLE, PetriNet, Place, Transition
 
 
 @dataclass(frozen=True)
@@ -66,7 +66,8 @@ def block_net(block) -> BlockNet:
             transitions.append(Transition(name=f"{name}*", kind=TIMED, delay_ms=row.delay_ms, pre={extra: 1},
                                           post={row.target: 1}))
         else:
-            transitions.append(Transition(name=name, kind=kind, pre={row.source: 1}, post=_post(row), label=label))
+            transitions.append(Transition(name=name, kind=kind, pre={row.source: 1}, post={row.target: 1},
+                                          label=label))
     continuous = None
     if not block.is_task and block.continuous is not None:
         spec = block.continuous
@@ -76,10 +77,6 @@ def block_net(block) -> BlockNet:
                               for mode in spec.modes))
     return BlockNet(block=block.name, net=PetriNet(name=block.name, places=places, transitions=transitions),
                     row_transitions=tuple(row_names), delay_places=delays, continuous=continuous)
-
-
-def _post(row) -> dict:
-    return {row.target: 1}
 
 
 def _is_request(block, row) -> bool:

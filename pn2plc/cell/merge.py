@@ -27,7 +27,7 @@ import itertools
 from dataclasses import dataclass, field
 
 from pn2plc.cell.blocks import delay_place_name
-from pn2plc.cell.holding import holdings, step
+from pn2plc.cell.holding import holdings
 from pn2plc.cell.model import ACQUIRE, RELEASE, Cell
 from pn2plc.errors import Pn2plcError
 
@@ -117,8 +117,7 @@ class _Builder:
         self.transitions: list = []
         self.initial: dict = {}
         self.holdings = {task.name: holdings(task) for task in cell.tasks}
-        linked = {(link.resource, link.resource_event) for task in cell.tasks for link in task.links}
-        self.linked = linked
+        self.linked = {(link.resource, link.resource_event) for task in cell.tasks for link in task.links}
 
     # ------------------------------------------------------------------ places
     def build(self) -> ColouredModel:
@@ -330,5 +329,5 @@ def _add_reads(reads, pre, post):
         _bump(post, place)
 
 
-__all__ = ["build_coloured_model", "ColouredModel", "MergedTransition", "Occurrence", "ColouredPlace", "step",
+__all__ = ["build_coloured_model", "ColouredModel", "MergedTransition", "Occurrence", "ColouredPlace",
            "REQUEST", "COMPLETION", "TASK_INTERNAL", "RESOURCE_INTERNAL", "DELAY"]

@@ -12,9 +12,10 @@ from __future__ import annotations
 from pathlib import Path
 
 from pn2plc.cell.expressions import ExpressionError, normal_form, parse_expression
-from pn2plc.cell.model import (ACQUIRE, HYBRID, RELEASE, USE, ActionRow, Cell, Continuous, DataRow, Link, Mode,
-                               Resource, Row, Task)
+from pn2plc.cell.holding import holdings
+from pn2plc.cell.model import HYBRID, USE, ActionRow, Cell, Continuous, DataRow, Link, Mode, Resource, Row, Task
 from pn2plc.cell.schema_check import check_cell_schema, element_of
+from pn2plc.errors import Pn2plcError
 from pn2plc.io.yamldoc import DEFAULT_MAX_BYTES, Document, load_yaml_file, load_yaml_text
 from pn2plc.model import did_you_mean, parse_duration
 
@@ -82,7 +83,8 @@ class _Reader:
         return out
 
     # ------------------------------------------------------------------ conditions
-    def _classify(self, block: str, events: set, conditions: dict, own_path):
+    def _classify(self, conditions: dict):
+        """What a name in a condition is: a state test, a condition of the table, or an event."""
         def classify(name, offset):
             if "." in name:
                 owner, member = name.split(".", 1)
@@ -110,9 +112,9 @@ class _Reader:
                                 offset=problem.offset) from None
         return trees
 
-    def _rows(self, block: dict, base: tuple, states: tuple, noun: str, events: set, trees: dict, timed: bool):
+    def _rows(self, block: dict, base: tuple, states: tuple, noun: str, trees: dict, timed: bool):
         rows = []
-        classify = self._classify(block["name"], events, trees, base)
+        classify = self._classify(trees)
         for i, raw in enumerate(block["transitions"]):
             path = base + ("transitions", i)
             for end in ("from", "to"):
@@ -180,7 +182,7 @@ class _Reader:
             raise self.fail(f"'{sorted(both)[0]}' is both a request and a completion", base + ("completions",))
         trees = self._condition_trees(raw.get("conditions"), base)
         events = set(requests) | set(completions)
-        rows = self._rows(raw, base, states, "state", events, trees, timed=True)
+        rows = self._rows(raw, base, states, "state", trees, timed=True)
         components = self._components(states, rows, raw["initial"], base)
         continuous = self._continuous(raw, base, states)
         return Resource(name=raw["name"], kind=raw["kind"], states=states, initial=tuple(raw["initial"]),
@@ -254,7 +256,7 @@ class _Reader:
             raise self.fail(f"'{sorted(both)[0]}' is both a request and a completion", base + ("completions",))
         events = set(requests) | set(completions)
         trees = self._condition_trees(raw.get("conditions"), base)
-        rows = self._rows(raw, base, phases, "phase", events, trees, timed=False)
+        rows = self._rows(raw, base, phases, "phase", trees, timed=False)
         links = []
         for i, link in enumerate(raw.get("links") or []):
             path = base + ("links", i)
@@ -295,9 +297,6 @@ class _Reader:
                     data=self._data(raw, base, events | _row_events(rows)),
                     actions=self._actions(raw, base, phases, "phase"), conditions=dict(raw.get("conditions") or {}),
                     label=raw.get("label"), where=self.position(base))
-        from pn2plc.cell.holding import holdings
-        from pn2plc.errors import Pn2plcError
-
         try:
             holdings(task)
         except Pn2plcError as problem:
@@ -308,5 +307,3 @@ class _Reader:
 def _row_events(rows) -> set:
     return {e for row in rows for alt in row.alternatives for e in alt.events}
 
-
-__all__ = ["read_cell_yaml", "parse_cell_yaml", "cell_from_document", "ACQUIRE", "RELEASE"]

@@ -86,6 +86,9 @@ BAD = [
     (_mutate("as: acq}", "as: acquire}"), "as: acquire}", "'R1' has no request event 'acquire'"),
     (_mutate("when: sr1, to: p2", "when: sr1 or Zed.x, to: p2"), "Zed.x", "no block is called 'Zed'"),
     (_mutate("  T1: [t1]", "  T2: [t1]"), "T2: [t1]", "no resource or task is called 'T2'"),
+    (_mutate("    requests: [acq, work, rel]\n", "    requests: [acq, work, rel, oil]\n").replace(
+        "{event: sr3, resource: R1, count: 1, as: work}", "{event: sr3, resource: R1, count: 1, as: oil}"),
+     "as: oil}", "no row of 'R1' reacts to 'oil'"),
 ]
 
 

@@ -18,6 +18,7 @@ from pn2plc.st import sfc as _sfc
 from pn2plc.st import state as _state
 
 DEFAULT_BUDGET = 1_000_000
+_MAX_BATCHES = 16        # input sets compiled per runtime; further sets are written path by path
 
 
 def _mux(k, items):
@@ -128,6 +129,7 @@ class Runtime:
         self._inputs = {n: v for n, v in self._ptype.vars.items() if v.section == "VAR_INPUT"}
         self._readers = {}
         self._writers = {}
+        self._batches = {}                    # tuple of input paths -> compiled writer, or False
         self._body = self.instance._body
 
     # ------------------------------------------------------------------ setup
@@ -163,8 +165,7 @@ class Runtime:
     def scan(self, inputs: dict | None = None) -> None:
         """Write program inputs, run one cycle at the current clock, then advance the clock."""
         if inputs:
-            for name, value in inputs.items():
-                self.write(name, value)
+            self._write_inputs(inputs)
         if self.plant is not None and hasattr(self.plant, "read"):
             self.plant.read(self)
         self._limit[0] = self._counter[0] + self.step_budget
@@ -195,14 +196,75 @@ class Runtime:
 
     def reader(self, paths):
         """One compiled function returning the values of several paths as a tuple (fast polling)."""
-        fns = [self._readers.get(p) or self._readers.setdefault(p, self._compile_path(p, False)) for p in paths]
+        paths = list(paths)
+        codes = []
+        for p in paths:
+            if p not in self._readers:
+                self._readers[p] = self._compile_path(p, False)
+            codes.append(self._path_lv(p).get())
+        # one function for all paths: a call per path would cost more than the reads themselves
+        src = f"def _r(s):\n    return ({''.join(code + ', ' for code in codes)})\n"
+        local = {}
+        exec(compile(src, "<iec-paths>", "exec"), self.ns, local)
+        read_paths = local["_r"]
         instance = self
 
         def read_all():
-            inst = instance.instance
-            return tuple(fn(inst) for fn in fns)
+            return read_paths(instance.instance)
 
         return read_all
+
+    def _write_inputs(self, inputs) -> None:
+        """Write the values of a mapping of paths, as write() would one by one, in its order.
+
+        Each set of paths is written by one compiled function. Only plain places are batched
+        (variables, members, elements at constant indexes): writing them has no effect besides
+        the assignment, so when the batch meets a bad value the mapping is simply written again
+        path by path, and write() raises its own error at the first bad one."""
+        keys = tuple(inputs)
+        batch = self._batches.get(keys)
+        if batch is None:
+            batch = self._compile_batch(keys) if len(self._batches) < _MAX_BATCHES else False
+            self._batches[keys] = batch
+        if batch:
+            try:
+                batch(self.instance, tuple(inputs.values()))
+                return
+            except Exception:  # noqa: BLE001 - replayed below, where write() says what was wrong
+                pass
+        for name, value in inputs.items():
+            self.write(name, value)
+
+    def _compile_batch(self, paths):
+        lines = []
+        for i, path in enumerate(paths):
+            if path not in self._writers:
+                self._writers[path] = self._compile_path(path, True)
+            lv = self._path_lv(path)
+            if lv.kind not in ("attr", "item") or "(" in lv.get():  # a call, a pointer or a checked index
+                return False
+            lines.append(f"    {lv.set(self._checked_code(lv.type, f'_v{i}'))}\n")
+        unpack = "".join(f"_v{i}, " for i in range(len(paths)))
+        src = f"def _wb(s, _vs):\n    ({unpack}) = _vs\n" + "".join(lines)
+        local = {}
+        exec(compile(src, "<iec-paths>", "exec"), self.ns, local)
+        return local["_wb"]
+
+    def _checked_code(self, t, v):
+        """The value ``v`` stored into a place of type t: what write() checks and converts,
+        with the common case (already a bool, an int in range) tested first."""
+        if t.kind == "bool":
+            return f"({v} if {v}.__class__ is bool else _rt._to_bool({v}))"
+        if t.kind == "int":
+            lo, hi = (-(1 << (t.bits - 1)), (1 << (t.bits - 1)) - 1) if t.signed else (0, (1 << t.bits) - 1)
+            return f"({v} if {v}.__class__ is int and {lo} <= {v} <= {hi} else _rt._int({v}, {t.bits}, {t.signed}))"
+        return self._coerce_code(t, v)
+
+    @staticmethod
+    def _to_bool(v):
+        if not isinstance(v, (bool, int)):
+            raise TypeError("not a BOOL")      # the batch is replayed by write(), which names the path
+        return bool(v)
 
     def run(self, scans: int, inputs=None) -> None:
         for _ in range(scans):
@@ -261,7 +323,7 @@ class Runtime:
             node = A.This()
         return node
 
-    def _compile_path(self, path, write):
+    def _path_lv(self, path):
         node = self._parse_path(path)
         comp = self.compiled.compiler
         ctx = self._path_ctx(path)
@@ -271,6 +333,10 @@ class Runtime:
             raise StError(f"bad variable path '{path}': {e.message}") from None
         if ctx.pre:
             raise StError(f"bad variable path '{path}'")
+        return lv
+
+    def _compile_path(self, path, write):
+        lv = self._path_lv(path)
         if write:
             if lv.kind in ("value",):
                 raise StError(f"'{path}' cannot be written")
@@ -290,16 +356,16 @@ class Runtime:
             return fn, lv.type
         return fn
 
-    def _coerce_code(self, t):
+    def _coerce_code(self, t, v="v"):
         if t.kind == "bool":
-            return "bool(v)"
+            return f"bool({v})"
         if t.kind == "int":
-            return f"_rt._int(v, {t.bits}, {t.signed})"
+            return f"_rt._int({v}, {t.bits}, {t.signed})"
         if t.kind == "real":
-            return "_f32(float(v))" if t.bits == 32 else "float(v)"
+            return f"_f32(float({v}))" if t.bits == 32 else f"float({v})"
         if t.kind == "string":
-            return f"str(v)[:{t.length}]"
-        return "v"
+            return f"str({v})[:{t.length}]"
+        return v
 
     @staticmethod
     def _int(v, bits, signed):

@@ -24,6 +24,7 @@ def register(sub) -> None:
     build.add_argument("--map", metavar="MAP.json",
                        help="the map from net names back to blocks, instances, states and rows "
                             "(default: NET.map.json next to the net)")
+    _prune_options(build)
     build.set_defaults(run=run_build)
 
     export = commands.add_parser("export", help="write the coloured model (JSON) and pictures (Graphviz)",
@@ -64,8 +65,36 @@ def register(sub) -> None:
                            help="state limit of each search (default 1000000)")
     add_memory_option(supervise)
     supervise.add_argument("--json", action="store_true", help="print the report as JSON")
+    _prune_options(supervise, memory=False)
     supervise.set_defaults(run=run_supervise)
     parser.set_defaults(run=lambda args: _help(parser))
+
+
+def _prune_options(parser, memory: bool = True) -> None:
+    parser.add_argument("--prune-dead", action="store_true",
+                        help="leave out the transitions no reachable marking enables (needs the complete "
+                             "state space; exit 4 and nothing written when it does not fit)")
+    if memory:
+        parser.add_argument("--max-states", type=non_negative_int, default=1_000_000, metavar="N",
+                            help="state limit of --prune-dead (default 1000000)")
+        add_memory_option(parser)
+
+
+def _pruned(args, built):
+    """The built cell without its dead transitions, or None (the reason printed) when it cannot be."""
+    if not args.prune_dead:
+        return built
+    import sys
+
+    from pn2plc.cell.prune import prune_dead
+    from pn2plc.errors import Pn2plcError
+
+    if args.max_states < 1:
+        raise Pn2plcError("--max-states must be at least 1")
+    pruned, reason = prune_dead(built, max_states=args.max_states, budget=memory_budget(args))
+    if pruned is None:
+        print(f"pn2plc: --prune-dead needs the complete state space: {reason}; nothing written", file=sys.stderr)
+    return pruned
 
 
 def _help(parser) -> int:
@@ -84,7 +113,9 @@ def run_build(args) -> int:
     from pn2plc.io import dump_net_yaml
     from pn2plc.validate import validate_net
 
-    built = _built(args.cell)
+    built = _pruned(args, _built(args.cell))
+    if built is None:
+        return 4
     validate_net(built.net)
     output = Path(args.output)
     map_path = Path(args.map) if args.map else output.with_name(output.stem + ".map.json")
@@ -154,7 +185,9 @@ def run_supervise(args) -> int:
 
     if args.max_states < 1:
         raise Pn2plcError("--max-states must be at least 1")
-    built = _built(args.cell)
+    built = _pruned(args, _built(args.cell))
+    if built is None:
+        return 4
     result = prevent_deadlocks(built.net, max_states=args.max_states, budget_bytes=args.max_memory)
     if args.json:
         out(json.dumps(result.to_dict(), indent=2))

@@ -117,3 +117,38 @@ def test_export_writes_the_coloured_model_and_pictures(tmp_path):
                               + ["assembling_cell.merged.dot"])
     assert "t_const" in (tmp_path / "pics" / "Watcher.dot").read_text()
     assert coloured_json(built.model) == model.read_text()
+
+
+def test_prune_dead_keeps_the_behaviour(tmp_path):
+    from pn2plc.analysis.reachability import explore
+    from pn2plc.cell.prune import prune_dead
+
+    built = build_cell(read_cell_yaml(EXAMPLES / "assembling_cell.yaml"))
+    pruned, reason = prune_dead(built, max_states=100_000)
+    assert reason is None and len(pruned.net.transitions) < len(built.net.transitions)
+
+    def graph(net):
+        r = explore(net)
+        names = net.place_names
+        rows = [tuple(int(v) for v in r.markings[s]) for s in range(r.states)]
+        return {(rows[s], net.transitions[t].name, rows[d])
+                for s, d, t in zip(r.src.tolist(), r.dst.tolist(), r.transition.tolist())}, names
+
+    full, names = graph(built.net)
+    small, small_names = graph(pruned.net)
+    assert names == small_names and full == small
+    assert set(pruned.unfolding.cell_map["transitions"]) == set(pruned.net.transition_names)
+    dropped = set(pruned.unfolding.cell_map["pruned_transitions"])
+    assert dropped == set(built.net.transition_names) - set(pruned.net.transition_names)
+    assert main(["cell", "build", str(EXAMPLES / "assembling_cell.yaml"), "-o", str(tmp_path / "n.yaml"),
+                 "--prune-dead", "--max-states", "10"]) == 4
+    assert not (tmp_path / "n.yaml").exists()
+
+
+def test_pruned_supervised_cell_is_live_and_reversible(tmp_path, capsys):
+    net = tmp_path / "supervised.yaml"
+    assert main(["cell", "supervise", str(EXAMPLES / "assembling_cell.yaml"), "-o", str(net), "--prune-dead"]) == 0
+    capsys.readouterr()
+    assert main(["analyze", str(net), "--json"]) == 0
+    analysis = json.loads(capsys.readouterr().out)
+    assert analysis["deadlocks"] == 0 and analysis["live"] is True and analysis["reversible"] is True

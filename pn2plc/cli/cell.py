@@ -67,6 +67,23 @@ def register(sub) -> None:
     supervise.add_argument("--json", action="store_true", help="print the report as JSON")
     _prune_options(supervise, memory=False)
     supervise.set_defaults(run=run_supervise)
+    replace = commands.add_parser(
+        "replace", help="a broken resource instance replaced online by a free one (figure 4.16)",
+        description="Move the tokens of every task holding the broken instance to the same phase holding the "
+                    "replacement, let the replacement take over the broken instance's states, and check the "
+                    "marking against the net's P-invariants and, when the state space fits, for reachability. "
+                    "Exit 3 when the result violates an invariant or is not reachable.")
+    replace.add_argument("cell", help="cell.yaml")
+    replace.add_argument("--marking", required=True, metavar="FILE",
+                         help="the current marking: YAML/JSON {place: tokens}, or a trace CSV (its last row)")
+    replace.add_argument("--broken", required=True, metavar="INSTANCE", help="the broken resource instance")
+    replace.add_argument("--by", required=True, metavar="INSTANCE", help="the free instance that replaces it")
+    replace.add_argument("-o", "--output", metavar="MARKING.yaml", help="write the new marking")
+    replace.add_argument("--max-states", type=non_negative_int, default=1_000_000, metavar="N",
+                         help="state limit of the reachability check (default 1000000)")
+    add_memory_option(replace)
+    replace.add_argument("--json", action="store_true", help="print the result as JSON")
+    replace.set_defaults(run=run_replace)
     parser.set_defaults(run=lambda args: _help(parser))
 
 
@@ -201,3 +218,25 @@ def run_supervise(args) -> int:
     write_text(map_path, map_text)
     write_text(output, net_text)
     return 0
+
+
+def run_replace(args) -> int:
+    from pn2plc.atomic import write_text
+    from pn2plc.cell.reconfigure import read_marking, replace_instance
+
+    built = _built(args.cell)
+    marking = read_marking(args.marking, built.net)
+    result = replace_instance(built, marking, args.broken, args.by, max_states=max(args.max_states, 1),
+                              budget=memory_budget(args))
+    if args.output:
+        write_text(args.output, "".join(f"{json.dumps(p)}: {n}\n" for p, n in result.marking.items() if n))
+    if args.json:
+        out(json.dumps(result.to_dict(), indent=2))
+    else:
+        for source, target, tokens in result.moved:
+            out(f"{source} -> {target}" + (f" ({tokens} tokens)" if tokens != 1 else ""))
+        out("P-invariants: " + ("hold" if result.invariants_hold else f"{len(result.violated)} violated")
+            + ("" if result.invariants_complete else " (the invariant list is incomplete)"))
+        out("reachable: " + {True: "yes", False: "no", None: "not decided (state space too large)"}[result.reachable])
+        out(result.note)
+    return 0 if result.invariants_hold and result.reachable is not False else 3

@@ -1,0 +1,86 @@
+"""Online reconfiguration (figure 4.16): the broken watcher's tokens move to its replacement."""
+
+import json
+
+import numpy as np
+import pytest
+
+from cell.cell_texts import EXAMPLES
+from pn2plc.analysis.reachability import explore
+from pn2plc.cell import parse_cell_yaml
+from pn2plc.cell.build import build_cell
+from pn2plc.cell.reconfigure import replace_instance
+from pn2plc.cli import main
+from pn2plc.errors import Pn2plcError
+
+TWO_WATCHERS = (EXAMPLES / "drilling_cell.yaml").read_text().replace("  Watcher: [wtc1]", "  Watcher: [wtc1, wtc2]")
+
+
+def _state_where(built, marked):
+    result = explore(built.net)
+    names = built.net.place_names
+    for s in range(result.states):
+        row = result.markings[s]
+        if all(row[names.index(p)] for p in marked):
+            return {p: int(v) for p, v in zip(names, row)}
+    raise AssertionError(marked)
+
+
+def test_replacement_takes_over_the_broken_watcher():
+    built = build_cell(parse_cell_yaml(TWO_WATCHERS, "two.yaml"))
+    marking = _state_where(built, ["Drilling.drl1.wtc_moving.wtc1", "Watcher.wtc1.moving", "Watcher.wtc2.idle"])
+    result = replace_instance(built, marking, "wtc1", "wtc2")
+    new = result.marking
+    assert new["Drilling.drl1.wtc_moving.wtc2"] == 1 and new["Drilling.drl1.wtc_moving.wtc1"] == 0
+    assert new["Watcher.wtc2.moving"] == 1 and new["Watcher.wtc1.idle"] == 1 and new["Watcher.wtc1.stopped"] == 1
+    assert sum(new.values()) == sum(marking.values())
+    assert result.invariants_hold and result.reachable is True  # the two watchers are symmetric
+    # an independent check of reachability: the swapped marking is in the explored set
+    explored = explore(built.net)
+    row = np.array([new[p] for p in built.net.place_names], dtype=explored.markings.dtype)
+    assert (explored.markings == row).all(axis=1).any()
+
+
+def test_replacement_must_be_free_and_of_the_same_kind():
+    built = build_cell(parse_cell_yaml(TWO_WATCHERS, "two.yaml"))
+    marking = _state_where(built, ["Drilling.drl1.wtc_moving.wtc1"])
+    with pytest.raises(Pn2plcError, match="not free"):
+        replace_instance(built, marking, "wtc2", "wtc1", check_reachable=False)
+    with pytest.raises(Pn2plcError, match="same resource"):
+        replace_instance(built, marking, "wtc1", "wrk1", check_reachable=False)
+    with pytest.raises(Pn2plcError, match="not a resource instance"):
+        replace_instance(built, marking, "drl1", "wtc2", check_reachable=False)
+
+
+def test_an_inconsistent_marking_is_reported(tmp_path, capsys):
+    source = tmp_path / "cell.yaml"
+    source.write_text(TWO_WATCHERS)
+    marking = tmp_path / "m.yaml"
+    # the watcher is moving but no task holds it: no reachable marking looks like this
+    marking.write_text("Drilling.drl1.ready: 1\nWatcher.wtc1.moving: 1\nWatcher.wtc1.accelerating: 1\n"
+                       "Watcher.wtc2.idle: 1\nWatcher.wtc2.stopped: 1\nWorker.wrk1.idle: 1\nWorker.wrk1.stopped: 1\n")
+    out = tmp_path / "new.yaml"
+    assert main(["cell", "replace", str(source), "--marking", str(marking), "--broken", "wtc1", "--by", "wtc2",
+                 "-o", str(out), "--json"]) == 3
+    document = json.loads(capsys.readouterr().out)
+    assert document["reachable"] is False
+    assert "Watcher.wtc2.moving" in out.read_text()
+    marking.write_text("Nowhere: 1\n")
+    assert main(["cell", "replace", str(source), "--marking", str(marking), "--broken", "wtc1", "--by", "wtc2"]) == 2
+    assert f"{marking}:1:1: 'Nowhere' is not a place" in capsys.readouterr().err
+
+
+def test_marking_from_a_trace_last_row(tmp_path, capsys):
+    source = tmp_path / "cell.yaml"
+    source.write_text(TWO_WATCHERS)
+    net = tmp_path / "net.yaml"
+    assert main(["cell", "build", str(source), "-o", str(net)]) == 0
+    trace = tmp_path / "trace.csv"
+    assert main(["simulate", str(net), "--scans", "3", "--trace", str(trace)]) == 0
+    capsys.readouterr()
+    assert main(["cell", "replace", str(source), "--marking", str(trace), "--broken", "wtc1", "--by", "wtc2",
+                 "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert document["invariants_hold"] and document["reachable"] is True
+    # the requests fired as soon as enabled: Drilling holds wtc1, now wtc2
+    assert any(place.startswith("Drilling.drl1.") and place.endswith(".wtc2") for place in document["marking"])

@@ -25,6 +25,32 @@ class BuiltCell:
         return json.dumps(self.unfolding.cell_map, indent=2) + "\n"
 
 
+def check_program(built: BuiltCell) -> None:
+    """What ``generate`` would refuse in the built net, located on the block of the cell it comes from."""
+    from pn2plc.errors import ModelError
+    from pn2plc.validate import validate_net
+
+    try:
+        validate_net(built.net)
+    except ModelError as error:
+        cell = built.cell
+        block = None
+        element = error.element or ""
+        name = element.split("'")[1] if element.count("'") >= 2 else ""
+        if element.startswith("instance "):
+            owner = {i: b for b, names in cell.instances.items() for i in names}
+            block = owner.get(name)
+        elif element.startswith("transition "):
+            block = built.unfolding.cell_map["transitions"].get(name, {}).get("block")
+        elif element.startswith("place "):
+            block = built.unfolding.cell_map["places"].get(name, {}).get("block")
+        where = cell.block(block).where if block else (None, None)
+        noun = "task" if block and cell.block(block).is_task else "resource"
+        raise ModelError(f"{element}: {error.message}" if element else error.message, file=cell.source,
+                         line=where[0], column=where[1],
+                         element=f"{noun} '{block}'" if block else None) from None
+
+
 def build_cell(cell: Cell) -> BuiltCell:
     model = build_coloured_model(cell)
     return BuiltCell(cell=cell, model=model, unfolding=unfold(model))

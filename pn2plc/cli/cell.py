@@ -127,13 +127,13 @@ def _built(path: str):
 
 def run_build(args) -> int:
     from pn2plc.atomic import write_text
+    from pn2plc.cell.build import check_program
     from pn2plc.io import dump_net_yaml
-    from pn2plc.validate import validate_net
 
     built = _pruned(args, _built(args.cell))
     if built is None:
         return 4
-    validate_net(built.net)
+    check_program(built)
     output = Path(args.output)
     map_path = Path(args.map) if args.map else output.with_name(output.stem + ".map.json")
     net_text, map_text = dump_net_yaml(built.net), built.map_json()
@@ -202,9 +202,12 @@ def run_supervise(args) -> int:
 
     if args.max_states < 1:
         raise Pn2plcError("--max-states must be at least 1")
+    from pn2plc.cell.build import check_program
+
     built = _pruned(args, _built(args.cell))
     if built is None:
         return 4
+    check_program(built)
     result = prevent_deadlocks(built.net, max_states=args.max_states, budget_bytes=args.max_memory)
     if args.json:
         out(json.dumps(result.to_dict(), indent=2))

@@ -65,7 +65,7 @@ instances:
 SHARED = """\
 name: shared
 resources:
-  - name: M
+  - name: Mill
     kind: discrete
     states: [idle, busy, working]
     initial: [idle]
@@ -89,11 +89,11 @@ tasks:
       - {from: ran, when: give_m, to: done}
       - {from: done, when: again, to: ready}
     links:
-      - {event: take_m, resource: M, role: acquire, as: take}
-      - {event: run_m, resource: M, as: run}
-      - {event: m_finished, resource: M, as: finished}
-      - {event: give_m, resource: M, role: release, as: give}
+      - {event: take_m, resource: Mill, role: acquire, as: take}
+      - {event: run_m, resource: Mill, as: run}
+      - {event: m_finished, resource: Mill, as: finished}
+      - {event: give_m, resource: Mill, role: release, as: give}
 instances:
-  M: [m1, m2]
+  Mill: [m1, m2]
   Job: [j1, j2]
 """

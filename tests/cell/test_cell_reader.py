@@ -109,3 +109,16 @@ def test_bad_cells_are_refused_with_their_line(tmp_path, capsys, text, marker, f
 def test_parse_errors_are_pn2plc_errors():
     with pytest.raises(Pn2plcError, match="missing key 'instances'"):
         parse_cell_yaml("resources: []\ntasks: []\n")
+
+
+def test_what_generate_would_refuse_is_located_in_the_cell(tmp_path, capsys):
+    """A resource type that is a standard FB (TON has no pin 'acq'): refused at build, on the cell's line."""
+    text = EXAMPLE_1.replace("- name: R1\n", "- name: TON\n").replace("resource: R1,", "resource: TON,")
+    text = text.replace("  R1: [r1a, r1b]", "  TON: [r1a, r1b]")
+    source = tmp_path / "cell.yaml"
+    source.write_text(text)
+    assert main(["cell", "build", str(source), "-o", str(tmp_path / "net.yaml")]) == 2
+    err = capsys.readouterr().err.strip()
+    line = next(n for n, content in enumerate(text.splitlines(), 1) if "- name: T1" in content)
+    assert err.startswith(f"pn2plc: {source}:{line}:") and "TON has no pin" in err, err
+    assert not (tmp_path / "net.yaml").exists()

@@ -14,6 +14,7 @@ rebuild the net and its unfolding.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 from pn2plc.cell.blocks import block_net
 from pn2plc.cell.merge import COMPLETION, DELAY, RESOURCE_INTERNAL, ColouredModel
@@ -74,11 +75,13 @@ def coloured_json(model: ColouredModel) -> str:
 def block_picture_net(block) -> PetriNet:
     """The block's net with its continuous part drawn as ordinary nodes (self-loops, not fired)."""
     bn = block_net(block)
-    if bn.continuous is None:
-        return bn.net
+    # the caption of a transition is its name: show the row's condition there
+    transitions = [replace(t, name=f"{t.name}: {t.label}", label=None) if t.label else t for t in bn.net.transitions]
+    places = list(bn.net.places)
     part = bn.continuous
-    places = list(bn.net.places) + [Place(name=part.place, label=f"continuous x = <{', '.join(part.variables)}>")]
-    transitions = list(bn.net.transitions)
+    if part is None:
+        return PetriNet(name=block.name, places=places, transitions=transitions)
+    places.append(Place(name=part.place, label=f"continuous x = <{', '.join(part.variables)}>"))
     for mode, states, law in part.transitions:
         loop = {part.place: 1, **{s: 1 for s in states}}
         transitions.append(Transition(name=f"t_{mode}", kind=UNCONTROLLABLE, pre=loop, post=dict(loop),

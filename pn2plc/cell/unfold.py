@@ -114,7 +114,8 @@ def unfold(model: ColouredModel) -> Unfolding:
     instances = {i: {"type": r.name} for r in cell.resources for i in cell.instances.get(r.name, ())}
     net = PetriNet(name=cell.name, places=places, transitions=transitions, instances=instances)
     cell_map = {"schema": MAP_SCHEMA, "cell": cell.name, "places": place_info, "transitions": transition_info,
-                "unused_rows": [{"resource": r, "row": i + 1, "event": e} for r, i, e in model.unused_rows]}
+                "unused_rows": [{"resource": r, "row": i + 1, "event": e} for r, i, e in model.unused_rows],
+                "continuous": _continuous(cell, place_of)}
     return Unfolding(net=net, place_of=place_of, transition_of=transition_of, cell_map=cell_map)
 
 
@@ -157,4 +158,20 @@ def _unique(candidate_lists, reserved) -> list[str]:
             seen[name] += 1
             name = f"{name}.{seen[name]}"
         out.append(name)
+    return out
+
+
+def _continuous(cell, place_of) -> dict:
+    """Per hybrid resource instance, its continuous part as the net carries it: not fired, for the simulation."""
+    out = {}
+    for resource in cell.resources:
+        spec = resource.continuous
+        if spec is None:
+            continue
+        for instance in cell.instances.get(resource.name, ()):
+            out[instance] = {
+                "resource": resource.name, "variables": list(spec.variables), "initial": list(spec.initial),
+                "modes": [{"name": m.name, "A": [list(r) for r in m.A], "B": [list(r) for r in m.B], "u": m.u,
+                           "places": [place_of[(resource.name, s, (instance,))] for s in m.states]}
+                          for m in spec.modes]}
     return out

@@ -74,6 +74,11 @@ def test_unfolded_names_and_bindings():
     info = built.unfolding.cell_map["transitions"]["Drilling.drl1.wtc_go_to_pos"]
     assert info["block"] == "Drilling" and info["row"] == 2 and info["resources"] == {"Watcher": ["wtc1"]}
     assert {r["row"] for r in info["rows"]} == {2, 14}  # the service part and the motion part move together
+    continuous = built.unfolding.cell_map["continuous"]["wtc1"]  # carried for the continuous simulation
+    assert continuous["initial"] == ["HomePos", 0]
+    assert [(m["name"], m["places"]) for m in continuous["modes"]] == [
+        ("acc", ["Watcher.wtc1.accelerating"]), ("const", ["Watcher.wtc1.constant_speed"]),
+        ("dec", ["Watcher.wtc1.decelerating"])]
     # every place holds one token per instance part: a state machine per part
     assert int(net.m0.sum()) == 2 + 2 + 1
 

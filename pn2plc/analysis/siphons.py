@@ -43,19 +43,26 @@ def maximal_siphon_within(net: PetriNet, places, *, _inputs_cache=None) -> froze
     return frozenset(current)
 
 
-def minimal_siphon_within(net: PetriNet, places) -> frozenset:
-    """A subset-minimal non-empty siphon inside the largest siphon of ``places`` (empty if none).
+def minimal_siphon_within(net: PetriNet, places, *, initially_marked: bool = False) -> frozenset:
+    """A minimal non-empty siphon inside the largest siphon of ``places`` (empty if none).
 
-    Greedy: drop one place at a time (in name order) whenever a non-empty siphon
-    remains without it; the result has no smaller siphon inside it."""
+    Greedy: drop one place at a time (in name order) whenever a siphon remains
+    without it; the result has no smaller siphon inside it that the greedy order
+    could find. With ``initially_marked`` only siphons holding a token at the
+    initial marking count (a siphon empty from the start is no deadlock's doing)."""
     inputs = _inputs(net)
+    start = {p.name for p in net.places if p.marking > 0}
+
+    def fits(siphon) -> bool:
+        return bool(siphon) and (not initially_marked or bool(siphon & start))
+
     current = maximal_siphon_within(net, places, _inputs_cache=inputs)
-    if not current:
-        return current
+    if not fits(current):
+        return frozenset()
     for p in sorted(current):
         if p not in current:
             continue
         smaller = maximal_siphon_within(net, current - {p}, _inputs_cache=inputs)
-        if smaller:
+        if fits(smaller):
             current = smaller
     return current

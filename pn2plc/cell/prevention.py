@@ -34,9 +34,12 @@ from pn2plc.analysis.reachability import explore
 from pn2plc.analysis.siphons import minimal_siphon_within
 from pn2plc.model import MONITOR, Constraint, PetriNet, with_places_and_transitions
 from pn2plc.supervisor import SupervisorError, decide, synthesize
+from pn2plc.supervisor.covering import NotSeparable, linear_text, separating_constraints
 from pn2plc.supervisor.liveness import deadlock_avoiding_states
 
 MAX_ROUNDS = 12
+SIPHONS = "siphons"
+COVERING = "covering"
 
 
 @dataclass
@@ -53,11 +56,11 @@ class Prevention:
     admitted_are_live: bool | None = None  # every admitted marking is one of the live ones
     supervised_states: int | None = None
     complete: bool = True  # False: a search stopped at the state limit or the memory budget
+    method: str = SIPHONS
     history: list = field(default_factory=list)
 
     def to_dict(self) -> dict:
-        return {"complete": self.complete, "method": "siphon-based control (Ezpeleta, Colom, Martinez 1995), siphons from reachable "
-                          "deadlocks, iterated",
+        return {"complete": self.complete, "method": _METHOD_TEXT[self.method],
                 "deadlock_free": self.deadlock_free, "reason": self.reason, "rounds": self.rounds,
                 "constraints": [{"name": c.name, "expr": c.text} for c in self.constraints],
                 "siphons": [sorted(s) for s in self.siphons],
@@ -69,9 +72,11 @@ class Prevention:
                 "history": self.history}
 
     def render(self) -> str:
-        lines = ["deadlock prevention: siphon-based control (Ezpeleta, Colom, Martinez 1995)"]
+        lines = [f"deadlock prevention: {_METHOD_TEXT[self.method]}"]
         for c, s in zip(self.constraints, self.siphons):
             lines.append(f"  {c.name}: keeps the siphon {{{', '.join(sorted(s))}}} marked: {c.text}")
+        if self.method == COVERING:
+            lines.extend(f"  {c.name}: {c.text}" for c in self.constraints)
         if self.deadlock_free:
             lines.append(f"  proven on the state space: no reachable deadlock ({self.supervised_states} states, "
                          f"{self.rounds} round(s))")
@@ -82,6 +87,12 @@ class Prevention:
                          f"maximally permissive deadlock-avoiding supervisor admits "
                          f"(plant: {self.plant_states} reachable states)")
         return "\n".join(lines) + "\n"
+
+
+_METHOD_TEXT = {SIPHONS: "siphon-based control (Ezpeleta, Colom, Martinez 1995), siphons from reachable deadlocks, "
+                         "iterated",
+                COVERING: "maximally permissive: legal and first-met bad markings separated by linear constraints "
+                          "(the vector-covering idea of Chen and Li)"}
 
 
 def _monitor_invariants(net: PetriNet, supervised: PetriNet) -> dict:
@@ -110,49 +121,94 @@ def siphon_constraint(name: str, siphon, invariants: dict) -> Constraint:
     coeffs = {p: c for p, c in coeffs.items() if c}
     # sum(coeffs * M) + constant >= 1  <=>  -sum(coeffs * M) <= constant - 1
     negated = {p: -c for p, c in coeffs.items()}
-    terms = " + ".join(p if c == 1 else f"{c}*{p}" for p, c in coeffs.items())
-    return Constraint(name=name, coeffs=negated, bound=constant - 1, text=f"{terms} >= {1 - constant}")
+    return Constraint(name=name, coeffs=negated, bound=constant - 1, text=f"{linear_text(coeffs)} >= {1 - constant}")
 
 
-def prevent_deadlocks(plant: PetriNet, *, max_states: int = 1_000_000, budget_bytes: int | None = None,
-                      max_rounds: int = MAX_ROUNDS) -> Prevention:
+def prevent_deadlocks(plant: PetriNet, *, method: str = SIPHONS, max_states: int = 1_000_000,
+                      budget_bytes: int | None = None, max_rounds: int = MAX_ROUNDS) -> Prevention:
+    """A supervised net without reachable deadlocks, by ``method`` (SIPHONS or COVERING), and its proof."""
     def budget():
         return MemoryBudget(budget_bytes) if budget_bytes else MemoryBudget()
 
-    base = plant_result = explore(plant, max_states=max_states, budget=budget(), check_unbounded=False)
+    plant_result = explore(plant, max_states=max_states, budget=budget(), check_unbounded=False)
+    if method == COVERING:
+        result = _covering(plant, plant_result)
+    else:
+        result = _siphons(plant, plant_result, max_states, budget, max_rounds)
+    if result.deadlock_free is None and result.reason is None:
+        final = explore(result.supervised, max_states=max_states, budget=budget(), check_unbounded=False)
+        result.history.append({"round": result.rounds, "states": final.states,
+                               "deadlocks": int(final.deadlock_states.size), "complete": final.complete})
+        if final.deadlock_states.size:
+            result.deadlock_free = False
+            result.reason = f"{final.deadlock_states.size} deadlock(s) remain"
+        elif not final.complete:
+            result.complete = False
+            result.reason = f"the search stopped before the end: {final.reason}"
+        else:
+            result.deadlock_free = True
+            result.supervised_states = final.states
+        if result.deadlock_free and plant_result.complete:
+            _permissiveness(result, plant, plant_result, final)
+    return result
+
+
+def _covering(plant, plant_result) -> Prevention:
+    result = Prevention(supervised=None, constraints=[], siphons=[], rounds=1, deadlock_free=None,
+                        method=COVERING)
+    if not plant_result.complete:
+        result.complete = False
+        result.reason = f"the plant's state space is incomplete: {plant_result.reason}"
+        return result
+    _, reached = deadlock_avoiding_states(plant_result)
+    if not reached.any():
+        result.deadlock_free = False
+        result.reason = "every behaviour of the plant can be forced into a deadlock by uncontrollable events"
+        return result
+    try:
+        constraints = separating_constraints(plant_result, reached)
+    except NotSeparable as problem:
+        result.deadlock_free = False
+        result.reason = f"{problem}: {problem.marking}"
+        return result
+    result.constraints.extend(constraints)
+    try:
+        result.supervised = synthesize(with_places_and_transitions(plant, constraints=tuple(constraints)),
+                                       max_states=0) if constraints else plant
+    except SupervisorError as problem:
+        result.deadlock_free = False
+        result.reason = f"a covering constraint cannot be enforced: {problem}"
+    return result
+
+
+def _siphons(plant, plant_result, max_states, budget, max_rounds) -> Prevention:
     constraints: list[Constraint] = []
     siphons: list = []
     result = Prevention(supervised=None, constraints=constraints, siphons=siphons, rounds=0, deadlock_free=None)
-    supervised = plant
     for round_number in range(1, max_rounds + 1):
         result.rounds = round_number
         net = with_places_and_transitions(plant, constraints=tuple(constraints))
         try:
             supervised = synthesize(net, max_states=0) if constraints else plant
         except SupervisorError as problem:
+            result.deadlock_free = False
             result.reason = f"the constraint of a siphon cannot be enforced: {problem}"
             return result
-        explored = base if round_number == 1 else explore(supervised, max_states=max_states, budget=budget(),
-                                                         check_unbounded=False)
+        explored = plant_result if round_number == 1 else explore(supervised, max_states=max_states,
+                                                                 budget=budget(), check_unbounded=False)
         dead = explored.deadlock_states
         result.history.append({"round": round_number, "states": explored.states, "deadlocks": int(dead.size),
                                "complete": explored.complete})
         if dead.size == 0:
-            if not explored.complete:
-                result.complete = False
-                result.reason = f"the search stopped before the end: {explored.reason}"
-                result.supervised = supervised
-                return result
-            result.deadlock_free = True
-            result.supervised = supervised
-            result.supervised_states = explored.states
-            break
+            result.supervised = supervised  # proven by the final search in prevent_deadlocks
+            result.history.pop()
+            return result
         invariants = _monitor_invariants(net, supervised) if constraints else {}
         names = supervised.place_names
         added = 0
         for state in dead:
             empty = [names[i] for i in range(len(names)) if explored.markings[state][i] == 0]
-            siphon = minimal_siphon_within(supervised, empty)
+            siphon = minimal_siphon_within(supervised, empty, initially_marked=True)
             if not siphon or siphon in siphons:
                 continue
             constraint = siphon_constraint(f"siphon_{len(constraints) + 1}", siphon, invariants)
@@ -162,22 +218,22 @@ def prevent_deadlocks(plant: PetriNet, *, max_states: int = 1_000_000, budget_by
             siphons.append(siphon)
             added += 1
         if not added:
+            result.deadlock_free = False
             result.reason = "a reachable deadlock empties no new siphon: siphon control cannot remove it"
             result.supervised = supervised
             return result
-    else:
-        result.reason = f"still deadlocked after {max_rounds} rounds"
-        result.supervised = supervised
-        return result
-    if plant_result.complete:
-        good, reached = deadlock_avoiding_states(plant_result)
-        result.plant_states = plant_result.states
-        result.live_states = int(reached.sum())
-        final = explore(supervised, max_states=max_states, budget=budget(), check_unbounded=False)
-        plant_columns = [supervised.place_index[p] for p in plant.place_names]
-        projected = {row.tobytes() for row in np.ascontiguousarray(
-            final.markings[:, plant_columns].astype(plant_result.markings.dtype))}
-        result.admitted_states = len(projected)
-        indices = [plant_result.index_of(np.frombuffer(key, dtype=plant_result.markings.dtype)) for key in projected]
-        result.admitted_are_live = all(i is not None and bool(reached[i]) for i in indices)
+    result.deadlock_free = False
+    result.reason = f"still deadlocked after {max_rounds} rounds"
     return result
+
+
+def _permissiveness(result, plant, plant_result, final) -> None:
+    _, reached = deadlock_avoiding_states(plant_result)
+    result.plant_states = plant_result.states
+    result.live_states = int(reached.sum())
+    plant_columns = [result.supervised.place_index[p] for p in plant.place_names]
+    projected = {row.tobytes() for row in np.ascontiguousarray(
+        final.markings[:, plant_columns].astype(plant_result.markings.dtype))}
+    result.admitted_states = len(projected)
+    indices = [plant_result.index_of(np.frombuffer(key, dtype=plant_result.markings.dtype)) for key in projected]
+    result.admitted_are_live = all(i is not None and bool(reached[i]) for i in indices)

@@ -64,6 +64,10 @@ def register(sub) -> None:
     supervise.add_argument("--max-states", type=non_negative_int, default=1_000_000, metavar="N",
                            help="state limit of each search (default 1000000)")
     add_memory_option(supervise)
+    supervise.add_argument("--method", choices=("siphons", "covering"), default="siphons",
+                           help="siphons (default): a monitor per siphon that a reachable deadlock empties; "
+                                "covering: the maximally permissive supervisor as linear constraints separating "
+                                "the legal markings from the first bad ones, when such constraints exist")
     supervise.add_argument("--json", action="store_true", help="print the report as JSON")
     _prune_options(supervise, memory=False)
     supervise.set_defaults(run=run_supervise)
@@ -208,7 +212,8 @@ def run_supervise(args) -> int:
     if built is None:
         return 4
     check_program(built)
-    result = prevent_deadlocks(built.net, max_states=args.max_states, budget_bytes=args.max_memory)
+    result = prevent_deadlocks(built.net, method=args.method, max_states=args.max_states,
+                               budget_bytes=args.max_memory)
     if args.json:
         out(json.dumps(result.to_dict(), indent=2))
     else:

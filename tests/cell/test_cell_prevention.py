@@ -47,9 +47,10 @@ def test_siphons_against_brute_force():
         assert maximal_siphon_within(net, subset) == best
     minimal = minimal_siphon_within(net, {"a0", "a2", "b0", "b2", "r", "s"})
     assert is_siphon(net, minimal) and not any(s < minimal for s in siphons)
-    prevention = prevent_deadlocks(net)
-    assert prevention.deadlock_free and prevention.admitted_are_live
-    assert prevention.admitted_states == prevention.live_states == 5  # this supervisor is maximally permissive
+    for method in ("siphons", "covering"):
+        prevention = prevent_deadlocks(net, method=method)
+        assert prevention.deadlock_free and prevention.admitted_are_live
+        assert prevention.admitted_states == prevention.live_states == 5  # both maximally permissive here
 
 
 def test_supervisor_removes_the_thesis_deadlock():
@@ -120,3 +121,46 @@ def test_supervise_refuses_nothing_it_cannot_prove(tmp_path, capsys):
     assert main(["cell", "supervise", str(EXAMPLES / "assembling_cell.yaml"), "-o", str(net),
                  "--max-states", "100"]) == 4
     assert not net.exists()
+
+
+def test_covering_supervisor_is_maximally_permissive_where_siphons_are_not():
+    """A random cell (three tasks, three machines, one a two-part one) where keeping siphons marked
+    forbids more than needed: the covering constraints admit exactly the live states."""
+    from pn2plc.cell import parse_cell_yaml
+    from pn2plc.cell.generator import random_cell_yaml
+
+    built = build_cell(parse_cell_yaml(random_cell_yaml(3, 3, 1, seed=18, max_acquired=3, two_parts=0.3,
+                                                        timed=0.0), "random.yaml"))
+    siphons = prevent_deadlocks(built.net)
+    covering = prevent_deadlocks(built.net, method="covering")
+    assert siphons.deadlock_free and covering.deadlock_free
+    assert siphons.admitted_states < siphons.live_states
+    assert covering.admitted_states == covering.live_states and covering.admitted_are_live
+    supervised = explore(covering.supervised)
+    assert supervised.complete and supervised.deadlock_states.size == 0
+
+
+def test_covering_supervisor_of_the_case_study(tmp_path, capsys):
+    net = tmp_path / "supervised.yaml"
+    assert main(["cell", "supervise", str(EXAMPLES / "assembling_cell.yaml"), "-o", str(net),
+                 "--method", "covering", "--json"]) == 0
+    document = json.loads(capsys.readouterr().out)
+    assert document["permissiveness"]["maximally_permissive"] is True
+    assert len(document["constraints"]) == 1
+    assert main(["analyze", str(net), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["deadlocks"] == 0
+
+
+def test_a_siphon_empty_from_the_start_is_not_controlled():
+    """A machine's 'working' state that no task ever requests is a siphon, empty at m0 and forever: keeping it
+    marked is impossible and pointless; the controlled siphon must be one the deadlock emptied."""
+    from pn2plc.cell import parse_cell_yaml
+    from pn2plc.cell.generator import random_cell_yaml
+
+    built = build_cell(parse_cell_yaml(random_cell_yaml(2, 2, 1, seed=126, max_acquired=2, two_parts=0.0,
+                                                        timed=0.0), "random.yaml"))
+    assert find_deadlocks(built).deadlocks
+    prevention = prevent_deadlocks(built.net)
+    assert prevention.deadlock_free, prevention.reason
+    initially = {p.name for p in built.net.places if p.marking}
+    assert all(siphon & initially for siphon in prevention.siphons)

@@ -1,26 +1,28 @@
-"""Deadlock prevention for a cell: monitor places that keep siphons marked.
+"""Deadlock prevention for a cell: monitor places, proven on the state space.
 
-The method is siphon-based control in the manner of Ezpeleta, Colom and
-Martínez (1995, for S3PR nets): a siphon that empties can never be marked
-again, so every transition fed only by it is dead; a monitor place enforcing
-``M(S) >= 1`` (a linear marking constraint, turned into a monitor place by
-pn2plc's supervisor synthesis, which also takes care of the uncontrollable
-transitions) keeps it marked. Instead of enumerating every strict minimal
-siphon of the net, the siphons are taken from the reachable deadlocks: the
-unmarked places of a dead marking contain a siphon, a minimal one of those is
-controlled, and the search is repeated on the supervised net (monitor places
-can form new siphons: their constraints are rewritten over plant places by the
-monitor's place invariant) until no deadlock is reachable.
+Two methods. ``siphons`` is siphon-based control in the manner of Ezpeleta,
+Colom and Martínez (1995, for S3PR nets): a siphon that empties can never be
+marked again, so every transition fed only by it is dead; a monitor place
+enforcing ``M(S) >= 1`` (a linear marking constraint, turned into a monitor
+place by pn2plc's supervisor synthesis, which also takes care of the
+uncontrollable transitions) keeps it marked. Instead of enumerating every
+strict minimal siphon of the net, the siphons are taken from the reachable
+deadlocks: the unmarked places of a dead marking contain a siphon, a minimal
+initially marked one of those is controlled, and the search is repeated on the
+supervised net (monitor places can form new siphons: their constraints are
+rewritten over plant places by the monitor's place invariant) until no
+deadlock is reachable. ``covering`` is the maximally permissive supervisor of
+:mod:`pn2plc.supervisor.covering`, when linear constraints can express it.
 
-Limits, said plainly: it needs the complete state space of each round (a
-memory budget ends it with ``complete: false``); it is not maximally
-permissive in general (its permissiveness is counted against the maximally
-permissive deadlock-avoiding supervisor of :mod:`pn2plc.supervisor.liveness`,
-computed on the same state space); it guarantees deadlock freedom, not
-liveness of every transition (the unfolded cell has occurrences that no
-reachable marking enables); and it can fail when a siphon's constraint has no
-admissible form with respect to uncontrollable transitions, or when rounds
-stop adding new constraints (both reported, never hidden).
+Limits, said plainly: both need complete state spaces (a memory budget ends
+them with ``complete: false``); siphon control is not maximally permissive in
+general (its permissiveness is counted against the maximally permissive
+deadlock-avoiding supervisor of :mod:`pn2plc.supervisor.liveness`, computed on
+the same state space); both guarantee deadlock freedom, not liveness of every
+transition (the unfolded cell has occurrences that no reachable marking
+enables); and they fail when a constraint has no admissible form with respect
+to uncontrollable transitions, when rounds stop adding siphons, or when no
+linear constraint separates a bad marking (all reported, never hidden).
 """
 
 from __future__ import annotations

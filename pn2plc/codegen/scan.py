@@ -108,8 +108,11 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
         out.comment("0. FAULT flags are TRUE for one scan only")
         with out.block("IF PN_FAULT_PENDING THEN"):
             out("PN_FAULT_PENDING := FALSE;")
-            with out.block(f"FOR PN_K := 1 TO {len(plan.fault_index)} DO", "END_FOR;"):
-                out("FAULT[PN_K] := FALSE;")
+            if len(plan.fault_index) == 1:  # matiec (6bb2c33) runs a FOR k := 1 TO 1 loop zero times
+                out("FAULT[1] := FALSE;")
+            else:
+                with out.block(f"FOR PN_K := 1 TO {len(plan.fault_index)} DO", "END_FOR;"):
+                    out("FAULT[PN_K] := FALSE;")
 
     # --- 1. events: change detection of every BOOL the net reads -----------------
     watched = [s for s in range(len(plan.sources)) if plan.on_rise.get(s) or plan.on_fall.get(s)]

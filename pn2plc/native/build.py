@@ -21,6 +21,9 @@ from pn2plc.native.driver import Layout, driver_source
 IEC2C_OPTIONS = ("-r",)  # REF_TO/REF(): the ed. 3 references of the portable pointer bindings
 DEFAULT_OPT = "-O1"  # a 1,000-transition program takes minutes to compile at -O2, seconds at -O1
 TARGETS = ("iec", "plcopen")
+# iec2c's configuration template declares `BOOL retain; retain = 0;` in every init function, whatever
+# the input: gcc -Wall's note on it is about matiec, not about the emitted code
+TEMPLATE_WARNING = re.compile(r"variable .retain. set but not used")
 STANDINS_FILE = "standins.st"
 
 
@@ -68,7 +71,9 @@ def compile_project(project, net_paths, toolchain, folder: Path, dt_ms: int, opt
         raise Pn2plcError("the emitted code has no CONFIGURATION (a resource, a task and the program instance): "
                           "iec2c compiles nothing without one", file=next(iter(project.files)))
     source = folder / "program.st"
-    source.write_text(standin_source(project.plan) + "\n" + text, encoding="utf-8")
+    # the iec file carries its own stand-ins (mapping.json lists them); the plcopen XML has none
+    standins = "" if "stand_ins" in project.mapping else standin_source(project.plan) + "\n"
+    source.write_text(standins + text, encoding="utf-8")
     c_dir = folder / "c"
     c_dir.mkdir(exist_ok=True)
     done = subprocess.run([str(toolchain.iec2c), *IEC2C_OPTIONS, "-I", str(toolchain.lib), "-T", str(c_dir),
@@ -87,17 +92,19 @@ def compile_project(project, net_paths, toolchain, folder: Path, dt_ms: int, opt
     layout = Layout(program_type=program_type, instance=instance,
                     inputs=tuple(c_path(instance, p, bounds) for p in inputs),
                     outputs=tuple(c_path(instance, p, bounds) for p in outputs), dt_ns=dt_ms * 1_000_000)
+    # One translation unit: the configuration, its resources (each includes POUS.c) and the driver, so
+    # that gcc reads matiec's large headers once, not three times.
+    units = sorted(p for p in c_dir.glob("*.c") if p.name != "POUS.c")
     driver = folder / "driver.c"
-    driver.write_text(driver_source(layout), encoding="utf-8")
-    units = [str(driver)] + sorted(str(p) for p in c_dir.glob("*.c") if p.name != "POUS.c")  # a resource includes POUS.c
+    driver.write_text("".join(f'#include "{p}"\n' for p in units) + driver_source(layout), encoding="utf-8")
     binary = folder / "program"
-    done = subprocess.run([toolchain.cc, opt, "-Wall", "-I", str(toolchain.headers), "-I", str(c_dir), *units,
+    done = subprocess.run([toolchain.cc, opt, "-Wall", "-I", str(toolchain.headers), "-I", str(c_dir), str(driver),
                            "-o", str(binary)], capture_output=True, text=True)
     if done.returncode != 0:
         raise Pn2plcError(f"{toolchain.cc} did not compile the C that iec2c wrote: {_last_lines(done.stderr)}",
                           file=str(c_dir))
     warnings = [line for line in done.stderr.splitlines()
-                if "warning:" in line and line.startswith(str(c_dir))]
+                if "warning:" in line and line.startswith(str(c_dir)) and not TEMPLATE_WARNING.search(line)]
     if strict and warnings:
         raise Pn2plcError(f"{toolchain.cc} -Wall warns about the C of the emitted code: {warnings[0]}",
                           file=str(c_dir))

@@ -13,6 +13,7 @@ saved state):
 - ``E base first n`` + n x 3 rows: for each i, restore ``base``, run its three rows
   and save the state reached in slot ``first + i``; then n x 3 records;
 - ``O``: one record of the state as it is (no scan);
+- ``R n k`` + k rows: n scans on the rows in turn, then the last record only (a benchmark's loop);
 - ``Q`` quit.
 """
 
@@ -112,13 +113,17 @@ static void observe(int64_t *out) {
 @READS@
 }
 
-static void scan(const unsigned char *in, int64_t *out) {
+static void step(const unsigned char *in) {
 @WRITES@
     long long now = (long long)tick * DT_NS;
     __CURRENT_TIME.tv_sec = now / 1000000000LL;
     __CURRENT_TIME.tv_nsec = now % 1000000000LL;
     config_run__(tick);
     tick++;
+}
+
+static void scan(const unsigned char *in, int64_t *out) {
+    step(in);
     observe(out);
 }
 
@@ -162,6 +167,15 @@ int main(void) {
                 save(first + i);
             }
             write_exact(records, (size_t)n * 3 * NOUT * sizeof(int64_t));
+            fflush(stdout);
+        } else if (op == 'R') {
+            uint32_t n = read_u32(), k = read_u32();
+            int64_t values[NOUT + 1];
+            reserve(k);
+            read_exact(rows, (size_t)k * NIN);
+            for (uint32_t i = 0; i < n; i++) step(rows + (size_t)(i % k) * NIN);
+            observe(values);
+            write_exact(values, NOUT * sizeof(int64_t));
             fflush(stdout);
         } else if (op == 'O') {
             int64_t values[NOUT + 1];

@@ -120,6 +120,12 @@ class NativeEngine:
             out += [self._to_record(values) for values in self._records(len(chunk))]
         return out
 
+    def repeat(self, rows: Sequence[Mapping[str, bool]], scans: int) -> ScanRecord:
+        """``scans`` scans on ``rows`` in turn inside the driver; the record of the last one."""
+        self._send(b"R" + struct.pack("<II", scans, len(rows)) + b"".join(self._row(r) for r in rows))
+        self.scan_index += scans - 1
+        return self._to_record(self._records(1)[0])
+
     def observe(self, inputs: Mapping[str, bool]) -> dict:
         if not self._computed:
             return dict(inputs)

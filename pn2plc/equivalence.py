@@ -61,6 +61,7 @@ class EmittedEngine:
             mapping, emitted = read_artefact(artefact)
         provided = {name.rsplit(".", 1)[0].upper() for name in (extra_files or {})}
         stubs = external_stubs(self.project.plan)
+        provided |= {name.upper() for name in mapping.get("stand_ins", ())}  # the iec file declares its own
         emitted.update({name: text for name, text in stubs.items()
                         if name[len("external_"):].rsplit(".", 1)[0].upper() not in provided})
         emitted.update(extra_files or {})

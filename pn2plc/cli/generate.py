@@ -32,6 +32,9 @@ def register(subparsers) -> None:
     p.add_argument("--require-proof", action="store_true",
                    help="exit 3 (and write nothing) unless the supervisor's closed loop is proven safe and "
                         "deadlock-free, as synthesize --require-proof")
+    p.add_argument("--dt", default="10ms", metavar="DURATION",
+                   help="task interval of the configuration the iec and plcopen targets write (default 10ms, "
+                        "the scan period of simulate and verify)")
     p.add_argument("--creation-datetime", metavar="ISO",
                    help="fileHeader timestamp (default: SOURCE_DATE_EPOCH, else 2000-01-01T00:00:00)")
     p.set_defaults(run=run)
@@ -40,7 +43,7 @@ def register(subparsers) -> None:
 def run(args) -> int:
     from pn2plc.atomic import AtomicDirectory
     from pn2plc.codegen import generate
-    from pn2plc.cli.common import memory_budget
+    from pn2plc.cli.common import duration_ms, memory_budget
     from pn2plc.codegen.bounds import NOT_ANALYSED, place_bounds
     from pn2plc.errors import Pn2plcError
     from pn2plc.io import load_net
@@ -48,6 +51,7 @@ def run(args) -> int:
     plant = load_net(args.net, supervisor=True)
     if args.max_states < 1:
         raise Pn2plcError("--max-states must be at least 1")
+    dt_ms = duration_ms(args.dt, "--dt")
     if args.require_proof and args.no_analysis:
         raise Pn2plcError("--require-proof needs the analysis: drop --no-analysis")
     net, warnings = _supervised_and_proven(plant, args)
@@ -73,7 +77,7 @@ def run(args) -> int:
             raise Pn2plcError(f"--creation-datetime {args.creation_datetime!r} is not an ISO date-time "
                               f"such as 2024-01-31T12:00:00") from None
     project = generate(net, target=args.target, style=style, alloc=args.alloc, bounds=bounds,
-                       creation_datetime=creation, warnings=tuple(warnings))
+                       creation_datetime=creation, warnings=tuple(warnings), dt_ms=dt_ms)
     for warning in project.warnings:
         sys.stderr.write(f"pn2plc: warning: {warning}\n")
     out_dir = Path(args.output) if args.output else Path("build") / project.stem

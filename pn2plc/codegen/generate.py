@@ -60,6 +60,7 @@ class GenerateOptions:
     creation_datetime: str | None = None  # fileHeader timestamp; default SOURCE_DATE_EPOCH or fixed
     product_version: str = "pn2plc"  # fileHeader/@productVersion suffix
     warnings: tuple = ()  # said in the header and the report, e.g. that the supervisor is not proven
+    dt_ms: int = 10  # task interval of the targets that write a configuration (iec, plcopen)
 
 
 @dataclass
@@ -130,6 +131,8 @@ def _check(options: GenerateOptions):
     if options.alloc not in ALLOCS:
         raise Pn2plcError(f"unknown alloc {options.alloc!r} (expected {', '.join(ALLOCS)})")
     target.check(options.style)
+    if not isinstance(options.dt_ms, int) or isinstance(options.dt_ms, bool) or options.dt_ms < 1:
+        raise Pn2plcError(f"the task interval dt_ms must be a whole number of milliseconds >= 1, not {options.dt_ms!r}")
     if options.alloc == "dynamic" and options.style != "oop":
         raise Pn2plcError("--alloc dynamic applies to the oop style only")
     return target
@@ -243,13 +246,13 @@ def _generate(net, options: GenerateOptions) -> GeneratedProject:
         "instances": mapping["instances"],
         **target.mapping_extra(plan, options),
     }
-    warnings = generation_warnings(net, project.pou(plan.program), options.target)
+    warnings = generation_warnings(net, plan, project.pou(plan.program), options.target)
     report = report_text(net, plan, options, files, warnings)
     return GeneratedProject(net.name, file_stem(net.name), plan.program, options.target, options.style, options.alloc, files, full,
                             report, project, plan, warnings)
 
 
-def generation_warnings(net, program: iec.Pou, target: str) -> tuple:
+def generation_warnings(net, plan: NetPlan, program: iec.Pou, target: str) -> tuple:
     """What the user should hear about the generated code: an empty net, and identifiers
     longer than the target's documented limit (its ``identifier_limit``)."""
     warnings = []
@@ -264,6 +267,7 @@ def generation_warnings(net, program: iec.Pou, target: str) -> tuple:
             names.append(variable.name)
             if isinstance(variable.type, iec.Derived):
                 names.append(variable.type.name)
+    warnings += targets.get(target).warnings(plan)
     limit = targets.get(target).identifier_limit
     for name in too_long(names, limit):
         warnings.append(f"identifier {name} is {len(name)} characters long, over the "

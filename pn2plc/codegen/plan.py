@@ -220,7 +220,8 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
     address_operator = target.pointer_operator
     library = library or {}
     instances_spec = dict(net.instances or {})
-    namer = Namer(PROGRAM_RESERVED + (timer_names(net) if target.scalar_timers() else ()) + LIBRARY_NAMES)
+    namer = Namer(PROGRAM_RESERVED + (timer_names(net) if target.scalar_timers() else ()) + LIBRARY_NAMES
+                  + target.reserved)
     prog = program_name(net)
     if namer.taken(prog):
         prog = prog + "_PRG"

@@ -32,6 +32,7 @@ class Target:
     container: ClassVar[str] = "st-files"  # xml | st-files (one per POU) | st-file (one for the project)
     identifier_limit: ClassVar[int | None] = None  # longest identifier the target's tools document
     configuration: ClassVar[bool] = False  # the output carries a CONFIGURATION/RESOURCE/TASK
+    reserved: ClassVar[tuple] = ()  # project-scope names the output declares besides the POUs
 
     @classmethod
     def styles(cls) -> tuple:
@@ -60,6 +61,11 @@ class Target:
     def mapping_extra(cls, plan, options) -> dict:
         """Keys this target adds to mapping.json after ``instances``."""
         return {}
+
+    @classmethod
+    def warnings(cls, plan) -> tuple:
+        """What the user should hear about this target's output for ``plan``."""
+        return ()
 
     @classmethod
     def check_plan(cls, plan) -> None:

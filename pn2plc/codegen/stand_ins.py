@@ -1,0 +1,40 @@
+"""Plain IEC 61131-3 ed. 2 stand-ins for the external FB types of a plan.
+
+A stand-in declares exactly the pins the program's header promises (the FB
+contract of :mod:`pn2plc.codegen.fb_interface`), each with one concrete type, so
+that a compiler without the user's FB library accepts the program. Its body only
+counts its calls: it drives no output, a harness or the real FB type does."""
+
+from __future__ import annotations
+
+from pn2plc.codegen.fb_interface import enumerated_types, external_interfaces, stand_in_bases
+from pn2plc.codegen.plan import NetPlan
+from pn2plc.errors import Pn2plcError
+
+MARK = "(* pn2plc stand-in: interface only, replace with the real FB type *)"
+CALLS = "PN_CALLS"  # the stand-in's one statement counts its calls (an ed. 2 FB needs a body)
+
+
+def stand_in_texts(plan: NetPlan, target: str) -> dict[str, str]:
+    """{type name: ST text} of the enumerated types, then the FB types, in name order."""
+    interfaces = external_interfaces(plan)
+    if stand_in_bases(interfaces):
+        pin = next(p for fb in interfaces for p in fb.inputs.values() if len(p.pointees) > 1)
+        raise Pn2plcError(f"the {target} target cannot write stand-ins for pin {pin.name} bound to "
+                          f"instances of different types ({', '.join(pin.pointees)}): IEC 61131-3 ed. 2 "
+                          f"has no EXTENDS")
+    texts = {name: f"TYPE\n    {name} : ({', '.join(values)});\nEND_TYPE"
+             for name, values in sorted(enumerated_types(interfaces).items())}
+    for fb in sorted(interfaces, key=lambda fb: fb.type.upper()):
+        lines = [MARK, f"FUNCTION_BLOCK {fb.type}"]
+        for section, pins in (("VAR_INPUT", fb.inputs), ("VAR_OUTPUT", fb.outputs)):
+            if pins:
+                lines.append(section)
+                lines += [f"    {pin.name} : {pin.concrete_type};" for pin in pins.values()]
+                lines.append("END_VAR")
+        calls, taken = CALLS, set(fb.inputs) | set(fb.outputs)  # pin keys are upper case
+        while calls in taken:
+            calls += "_"
+        lines += ["VAR", f"    {calls} : UDINT;", "END_VAR", f"{calls} := {calls} + 1;", "END_FUNCTION_BLOCK"]
+        texts[fb.type] = "\n".join(lines)
+    return texts

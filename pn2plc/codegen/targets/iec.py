@@ -1,0 +1,110 @@
+"""``--target iec``: one plain IEC 61131-3 .st file that a standard compiler takes as it is.
+
+The flat style in ed. 2 plus only the ed. 3 pieces matiec (the compiler of
+Beremiz and OpenPLC) accepts, in this order (the README describes it):
+
+1. the project header comment;
+2. enumerated types the external FB types' parameters need, then one ed. 2
+   stand-in per external FB type (:mod:`pn2plc.codegen.stand_ins`), each
+   after the line ``(* pn2plc stand-in: ... *)``; mapping.json lists them in
+   ``stand_ins`` so a build can put the real FB types in their place;
+3. the program ``<NET>_COORDINATION``;
+4. ``CONFIGURATION PN_CONFIGURATION``, ``RESOURCE PN_RESOURCE ON PLC``,
+   ``TASK PN_TASK(INTERVAL := <--dt>, PRIORITY := 0)`` and the program instance
+   ``PN_PROGRAM`` (matiec names it ``PN_RESOURCE__PN_PROGRAM`` in C).
+
+Standard FBs (TON, CTU ...) are the compiler's own. Pointer bindings are refused:
+matiec's C generator crashes on ``REF()`` of an FB instance (checked with the
+2024-10 snapshot), and ed. 2 has no pointers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from pn2plc.codegen.targets.base import Target, register
+from pn2plc.errors import Pn2plcError
+
+CONFIGURATION = {"configuration": "PN_CONFIGURATION", "resource": "PN_RESOURCE", "task": "PN_TASK",
+                 "instance": "PN_PROGRAM"}
+
+
+@register
+class Iec(Target):
+    name = "iec"
+    help = "one plain IEC 61131-3 .st file with its configuration (flat style only; matiec compiles it)"
+    oop = False
+    pointer_operator = "REF"
+    pointer_type = "REF_TO"
+    pointer_initialisers = False
+    fb_arrays = False
+    vendor_pins = False
+    service_form = None
+    container = "st-file"
+    configuration = True
+    reserved = tuple(CONFIGURATION.values())
+
+    @classmethod
+    def check_plan(cls, plan) -> None:
+        for inst in plan.instances:
+            if inst.pointers:
+                pin, target = next(iter(inst.pointers.items()))
+                raise Pn2plcError(f"the iec target cannot bind pointer pin {pin} of instance {inst.original} "
+                                  f"to {target}: IEC 61131-3 ed. 2 has no pointers, and matiec cannot take "
+                                  f"REF() of an FB instance; use --target plcopen or st")
+
+    @classmethod
+    def stand_ins(cls, plan) -> dict:
+        from pn2plc.codegen.stand_ins import stand_in_texts
+
+        return stand_in_texts(plan, cls.name)
+
+    @classmethod
+    def emit(cls, project, plan, options):
+        from pn2plc.codegen.emit_st import header_block, pou_text
+        from pn2plc.codegen.names import file_stem
+        from pn2plc.codegen.render import datatype_view, pou_view, render
+
+        parts = [header_block(project.header)] if project.header else []
+        parts += [render("st/datatype.st.j2", dt=datatype_view(dt), header="") for dt in project.data_types]
+        parts += list(cls.stand_ins(plan).values())
+        program = None
+        for pou in project.pous:
+            if pou.name == plan.program:
+                program = replace(pou, comment=None)  # the header is the file's, said once at the top
+                continue
+            parts.append(pou_text(pou).rstrip("\n"))
+        before = "\n".join(parts + [""])
+        marked = render("st/pou.st.j2", p=pou_view(program, body="\0"), header="")
+        first_line = before.count("\n") + marked[:marked.index("\0")].count("\n") + 1
+        parts.append(pou_text(program).rstrip("\n"))
+        parts.append(configuration_text(plan.program, options.dt_ms))
+        name = f"{file_stem(project.name)}.st"
+        return {name: ("\n".join(parts) + "\n").encode("utf-8")}, name, first_line
+
+    @classmethod
+    def warnings(cls, plan) -> tuple:
+        from pn2plc.codegen.stand_ins import MARK as STAND_IN_MARK
+
+        return tuple(f"FB type {name} is an interface-only stand-in in the iec file (it drives no output): "
+                     f"put the real FB type in its place before the program runs a machine"
+                     for name, text in cls.stand_ins(plan).items() if text.startswith(STAND_IN_MARK))
+
+    @classmethod
+    def mapping_extra(cls, plan, options) -> dict:
+        from pn2plc.model import format_duration
+
+        return {"configuration": {**CONFIGURATION, "interval": format_duration(options.dt_ms)},
+                "stand_ins": list(cls.stand_ins(plan))}
+
+
+def configuration_text(program: str, dt_ms: int) -> str:
+    from pn2plc.model import format_duration
+
+    c = CONFIGURATION
+    return "\n".join([f"CONFIGURATION {c['configuration']}",
+                      f"    RESOURCE {c['resource']} ON PLC",
+                      f"        TASK {c['task']}(INTERVAL := {format_duration(dt_ms)}, PRIORITY := 0);",
+                      f"        PROGRAM {c['instance']} WITH {c['task']} : {program};",
+                      "    END_RESOURCE",
+                      "END_CONFIGURATION"])

@@ -37,8 +37,6 @@ nodes:
   C4:  {type: storage,  zone: C, level: 4, length: 100}
   CL:  {type: elevator, zone: C, level: 4, length: 100}
 links:
-  - [A1, B1]
-  - [A1, AL]
   - [AL, A2]
   - [AL, A3]
   - [AL, A4]
@@ -62,7 +60,9 @@ links:
   - [C2, CL]
   - [C3, CL]
   - [C4, CL]
-one_way: []
+one_way:  # the input point only feeds the warehouse
+  - [A1, B1]
+  - [A1, AL]
 scenarios:
   thesis:
     candidates: [B4, B5, B6, B10, B11]

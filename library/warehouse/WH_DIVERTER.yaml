@@ -14,6 +14,10 @@ data:
 outputs:
   - {name: DIVERT, type: BOOL, comment: divert set towards TO_2}
 methods:
+  - name: Arrived
+    return: BOOL
+    comment: An incoming SU is taken over at the divert photocell (it may leave from there).
+    body: Arrived := PC_DIVERT OR PC_END;
   - name: Cost
     return: DINT
     comment: Straight on the whole segment, towards TO_2 only up to the divert point.

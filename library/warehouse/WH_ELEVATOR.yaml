@@ -42,8 +42,12 @@ methods:
         CAR_TARGET := LOCMAP^.Level(NEXT_ID);
       END_IF;
       TARGET_LEVEL := CAR_TARGET;
-      LIFT_UP := RUNNING AND CAR_LEVEL <> 0 AND CAR_TARGET > CAR_LEVEL;
-      LIFT_DOWN := RUNNING AND CAR_LEVEL <> 0 AND CAR_TARGET < CAR_LEVEL;
+      IF CAR_LEVEL <> 0 THEN (* between two levels the car goes on the way it went, also after a stop *)
+        GOING_UP := CAR_TARGET > CAR_LEVEL;
+        GOING_DOWN := CAR_TARGET < CAR_LEVEL;
+      END_IF;
+      LIFT_UP := RUNNING AND GOING_UP;
+      LIFT_DOWN := RUNNING AND GOING_DOWN;
       SUPER^.Traditional();
       IF CAR_LEVEL <> CAR_TARGET THEN
         MOTOR := FALSE; (* the belt of the car waits until it is level with the other node *)
@@ -64,6 +68,8 @@ locals:
   - {name: JOINED, type: BOOL}
   - {name: STARTED, type: BOOL}
   - {name: CAR_TARGET, type: INT}
+  - {name: GOING_UP, type: BOOL}
+  - {name: GOING_DOWN, type: BOOL}
 init:
   comment: Join the location map under this node's number.
   steps:

@@ -32,6 +32,9 @@ outputs:
   - {name: SEARCH_MESSAGES, type: DINT, comment: messages the last search sent}
   - {name: SEARCH_SCANS, type: DINT, comment: scans from the storage requests to the quiet network}
   - {name: SEARCHES, type: DINT, comment: searches completed since start}
+  - {name: NO_ROUTE, type: BOOL, comment: "the SU here found no path RETRY_SCANS scans ago: search again"}
+data:
+  - {name: RETRY_SCANS, type: DINT, initial: 500, comment: scans to wait before searching again for an SU that found no path}
 methods:
   - name: Traditional
     comment: An SU arriving from outside is identified by the RFID reader and tracked from here on.
@@ -46,6 +49,10 @@ methods:
         NEXT_ID := 0;
       END_IF;
       SUPER^.Traditional();
+      NO_ROUTE := FALSE;
+      IF OCCUPIED AND BEST_HOPS = 0 AND SEARCHES > 0 AND LOCMAP <> 0 THEN
+        NO_ROUTE := LOCMAP^.SCAN - PICK_SCAN >= RETRY_SCANS;
+      END_IF;
   - name: StartSearch
     comment: Forget the last answers and send a storage request to every candidate.
     locals: [{name: K, type: INT}, {name: CAND, type: INT}, {name: NOPATH, type: "ARRAY[1..24] OF INT"}]
@@ -130,6 +137,7 @@ methods:
       SEARCH_SCANS := PTMAP^.SCAN - SCAN_AT_START;
       COMPLETE := NOT ANS_OVERFLOW AND PTMAP^.LOST = LOST_AT_START;
       SEARCHES := SEARCHES + 1;
+      PICK_SCAN := PTMAP^.SCAN;
       IF CHOSEN = 0 THEN
         RETURN;
       END_IF;
@@ -145,6 +153,7 @@ methods:
         END_IF;
       END_FOR;
       IF OCCUPIED THEN
+        PTMAP^.NodeAt(BEST_TARGET)^.Book();
         FOR K := 1 TO 24 DO
           ROUTE[K] := BEST[K];
         END_FOR;
@@ -169,6 +178,7 @@ locals:
   - {name: SENT_AT_START, type: DINT}
   - {name: LOST_AT_START, type: DINT}
   - {name: SCAN_AT_START, type: DINT}
+  - {name: PICK_SCAN, type: DINT}
 init:
   comment: Join the location map under this node's number.
   steps:

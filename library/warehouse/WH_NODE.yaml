@@ -57,6 +57,7 @@ outputs:
   - {name: SU_WEIGHT, type: REAL, comment: tracking data - its weight (kg)}
   - {name: SU_FORM, type: INT, comment: "tracking data - its form factor class (1 compact, 2 tall, 3 fragile)"}
   - {name: NEXT_ID, type: INT, comment: the next node on the SU's route (0 none)}
+  - {name: OUTLET, type: INT, comment: "the exit the transfer drives the SU to: k of TO_k (0 none)"}
   - {name: NEXT_1, type: BOOL, comment: the SU waits at the end photocell and its route goes on to TO_1}
   - {name: NEXT_2, type: BOOL}
   - {name: NEXT_3, type: BOOL}
@@ -244,8 +245,8 @@ methods:
   - name: Traditional
     comment: Arrival of the SU this node is reserved for, readiness, the motor, the speed (every scan).
     body: |
-      IF RESERVED AND PC_END AND FEEDER <> 0 THEN
-        THIS^.TakeOver(FEEDER); (* the SU covers the end photocell: its tracking data moves here *)
+      IF RESERVED AND THIS^.Arrived() AND FEEDER <> 0 THEN
+        THIS^.TakeOver(FEEDER); (* the SU covers the arrival photocell: its tracking data moves here *)
       END_IF;
       READY_TO_RECEIVE := RUNNING AND NOT OCCUPIED AND NOT RESERVED AND NOT PC_START AND NOT PC_END;
       READY_TO_DELIVER := RUNNING AND OCCUPIED AND PC_END AND NOT DELIVERING;
@@ -258,6 +259,13 @@ methods:
       THIS^.SetSpeed();
       (* the belt runs while an SU comes in or is taken over by the next node *)
       MOTOR := RUNNING AND (RESERVED OR DELIVERING OR (OCCUPIED AND NOT PC_END));
+  - name: Arrived
+    return: BOOL
+    comment: The incoming SU has reached the point where this node takes it over (the end photocell).
+    body: Arrived := PC_END;
+  - name: Book
+    comment: The input point chose this node as the destination of an SU (only storage locations keep it).
+    body: ;
   - name: Reserve
     return: BOOL
     comment: Reserve this node for the SU tracked on node UP and start the transfer; FALSE when not ready to receive.
@@ -298,6 +306,9 @@ methods:
       IF NODE <> 0 THEN
         DeliverTo := NODE^.Reserve(ADR(THIS^));
       END_IF;
+      IF DeliverTo THEN
+        OUTLET := K;
+      END_IF;
   - name: StartDelivery
     comment: The downstream node takes the SU over - run the belt until it has left.
     body: DELIVERING := TRUE;
@@ -305,6 +316,7 @@ methods:
     comment: Stop a hand-over (suspension) - both belts stop, the SU stays tracked where it is.
     body: |
       DELIVERING := FALSE;
+      OUTLET := 0;
   - name: TakeOver
     comment: The SU has reached this node - shift its tracking data here from node UP.
     inputs: [{name: UP, type: POINTER TO WH_NODE}]
@@ -332,6 +344,7 @@ methods:
     body: |
       OCCUPIED := FALSE;
       DELIVERING := FALSE;
+      OUTLET := 0;
       SU_ID := 0;
       SU_WEIGHT := 0.0;
       SU_FORM := 0;

@@ -9,11 +9,16 @@ comment: "A storage location of the warehouse (cyber-physical component)."
 dfb: {name: PTMAP, type: WH_MAP, parameter: map, comment: the location map the node joins}
 outputs:
   - {name: STORED, type: DINT, comment: SUs stored here since start}
+  - {name: RETRIEVED, type: BOOL, comment: TRUE for one scan when a stored SU has been taken away}
+  - {name: BOOKED, type: BOOL, comment: "chosen as the destination of an SU on its way: no other SU is stored here"}
 methods:
+  - name: Book
+    comment: An SU on its way will be stored here - answer no storage request until it has arrived.
+    body: BOOKED := TRUE;
   - name: OnStorageRequest
     comment: Answer a storage request while running and free - start the path answer with this location.
     body: |
-      IF OCCUPIED OR RESERVED THEN
+      IF OCCUPIED OR RESERVED OR BOOKED THEN
         LOCMAP^.NoteDropped();
         RETURN;
       END_IF;
@@ -24,12 +29,17 @@ methods:
   - name: Traditional
     comment: As a conveyor; a stored SU is released when it has been taken away (both photocells clear).
     body: |
+      RETRIEVED := FALSE;
       IF RESERVED AND PC_END AND FEEDER <> 0 THEN
         STORED := STORED + 1;
       END_IF;
       SUPER^.Traditional();
+      IF OCCUPIED THEN
+        BOOKED := FALSE;
+      END_IF;
       IF OCCUPIED AND NOT PC_START AND NOT PC_END AND NOT DELIVERING THEN
         THIS^.Release();
+        RETRIEVED := TRUE;
       END_IF;
 locals:
   - {name: JOINED, type: BOOL}

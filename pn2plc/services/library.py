@@ -2,7 +2,7 @@
 
 A library is a list of folders; every ``*.yaml`` file in them (one level of
 sub-folders included) is one spec whose ``name`` is its type. The shipped
-library is ``library/services`` and ``library/silos``; a project adds its own
+library is ``library/services``, ``library/silos`` and ``library/warehouse``; a project adds its own
 folders in front (earlier folders win).
 """
 
@@ -20,7 +20,7 @@ from pn2plc.services.spec import FbSpec, load_spec, st_literal
 
 def default_folders() -> list[Path]:
     root = library_dir()
-    return [root / "services", root / "silos"]
+    return [root / "services", root / "silos", root / "warehouse"]
 
 
 class Library:
@@ -122,6 +122,15 @@ class Library:
         if spec.dfb is not None and self.spec(spec.dfb.type).kind == "interface":
             raise spec.dfb.where.error(f"dfb type {spec.dfb.type} is an interface, not a function block", element)
 
+    def data_inputs(self, spec: FbSpec) -> list:
+        """The data inputs of ``spec`` and of the types it EXTENDS (a derived FB has its base's inputs)."""
+        chain, seen = [], set()
+        while spec is not None and spec.name.upper() not in seen:
+            seen.add(spec.name.upper())
+            chain.append(spec)
+            spec = self.spec(spec.extends) if spec.extends and spec.extends in self else None
+        return [v for s in reversed(chain) for v in s.data]
+
     def _methods_with_bases(self, spec: FbSpec) -> list:
         methods, seen = [], set()
         while spec is not None and spec.name.upper() not in seen:
@@ -202,7 +211,7 @@ def bind_instances(library: Library, instances: dict, *, file: str | None = None
             raise ModelError(f"unknown function block type '{type_name}'; library types: "
                              f"{', '.join(library.names())}", file=file, element=element, key=("type",))
         spec = library.spec(type_name)
-        data = {v.name.upper(): v for v in spec.data}
+        data = {v.name.upper(): v for v in library.data_inputs(spec)}
         assignments, dfb_instance = [], None
         for key, value in entry.items():
             if key in ("type", "call"):  # 'call' is the coordination program's (event | always | never)
@@ -220,7 +229,7 @@ def bind_instances(library: Library, instances: dict, *, file: str | None = None
             elif key.upper() in data:
                 assignments.append((data[key.upper()].name, st_literal(value)))
             else:
-                allowed = ([spec.dfb.parameter] if spec.dfb else []) + [v.name for v in spec.data]
+                allowed = ([spec.dfb.parameter] if spec.dfb else []) + [v.name for v in data.values()]
                 raise ModelError(f"unknown parameter '{key}' for {spec.name}; allowed: "
                                  f"{', '.join(allowed) or 'none'}", file=file, element=element, key=(key,))
         if spec.dfb is not None and dfb_instance is None:

@@ -274,25 +274,37 @@ def _net(net):
     return supervise(net)
 
 
+def _scenario(plant_file, name: str, options: dict | None):
+    """The plant file's own scenario ``name`` (its ``scenario(name)``, if it has one), else a common one."""
+    from pn2plc.sim import faults
+
+    own = getattr(load_plant_module(plant_file), "scenario", None)
+    found = own(name, **(options or {})) if callable(own) else None
+    return found if found is not None else faults.scenario(name, **(options or {}))
+
+
 def simulate_file(net_path, plant_file, *, seconds: float = DEFAULT_SECONDS, target: str = "codesys",
                   style: str = "oop", dt_ms: int = 10, plot=None, scenario: str | None = None,
                   scenario_options: dict | None = None, stall_seconds: float = DEFAULT_STALL_SECONDS) -> dict:
     """What ``pn2plc simulate --engine st --plant ...`` does: run, write the picture, return the summary.
 
-    ``scenario`` is a name from ``pn2plc.sim.faults.SCENARIOS``. The summary has
+    ``scenario`` is a name the plant file's ``scenario(name)`` knows, else one from
+    ``pn2plc.sim.faults.SCENARIOS``. The summary has
     ``cycles, violations, faults, deadlock, seconds, scans`` (plus ``stalled``,
-    ``target``, ``style`` and, with a scenario, ``scenario`` and its ``notes``).
+    ``target``, ``style``, with a scenario ``scenario`` and its ``notes``, and
+    whatever the plant's ``summary()`` adds).
     """
-    from pn2plc.sim import faults
     from pn2plc.sim.timeline import write_svg
 
-    chosen = faults.scenario(scenario, **(scenario_options or {})) if scenario else None
+    chosen = _scenario(plant_file, scenario, scenario_options) if scenario else None
     net = _net(net_path)
     result = run(net, plant_file=plant_file, target=target, style=style, seconds=seconds, dt_ms=dt_ms,
                  scenario=chosen, stall_seconds=min(stall_seconds, seconds))
     if plot is not None:
         write_svg(result.timeline, plot, title=f"{net.name}: services, levels and temperatures")
     summary = dict(result.summary)
+    if hasattr(result.plant, "summary"):  # what the plant model observed (e.g. the warehouse's missions)
+        summary.update({k: v for k, v in result.plant.summary().items() if k not in summary})
     if chosen is not None:
         summary["scenario"] = chosen.name
         summary["notes"] = dict(chosen.notes)

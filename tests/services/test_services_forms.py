@@ -65,14 +65,17 @@ def test_sfc_and_st_forms_give_identical_traces(type_name, data):
     assert run(type_name, "sfc", always, sequence, params) == run(type_name, "st", always, sequence, params)
 
 
-def test_service_types_cover_the_silo_library():
-    assert SERVICE_TYPES == ["EMPTYING", "FILLING", "HEATING", "MIXING"]
+def test_service_types_cover_the_shipped_libraries():
+    assert SERVICE_TYPES == ["EMPTYING", "FILLING", "HEATING", "MIXING", "WH_CONVEYOR", "WH_DIVERTER",
+                             "WH_ELEVATOR", "WH_INPUT", "WH_STORAGE"]
+
+
 
 
 SAFE_WHILE_SUSPENDED = {"FILLING": "S.IN", "EMPTYING": "S.OUT", "HEATING": "S.RES", "MIXING": "S.MIX"}
 
 
-@pytest.mark.parametrize("type_name", SERVICE_TYPES)
+@pytest.mark.parametrize("type_name", sorted(SAFE_WHILE_SUSPENDED))
 @settings(max_examples=25)
 @given(data=st.data())
 def test_ecsfc_invariants_on_random_traces(type_name, data):

@@ -25,7 +25,8 @@ def library_project(form):
 
 def test_library_contents():
     assert ALL == ["EMPTYING", "FILLING", "HEATING", "MIXING", "SILO", "SILO_WITH_MIXER_AND_HEATER",
-                   "SUSPEND_AND_RESET"]
+                   "SUSPEND_AND_RESET", "WH_CONVEYOR", "WH_DIVERTER", "WH_ELEVATOR", "WH_INPUT", "WH_MAP",
+                   "WH_NODE", "WH_STORAGE"]
     kinds = {n: LIB.spec(n).kind for n in ALL}
     assert kinds["SUSPEND_AND_RESET"] == "interface"
     assert kinds["SILO"] == kinds["SILO_WITH_MIXER_AND_HEATER"] == "device"

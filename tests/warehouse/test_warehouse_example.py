@@ -1,0 +1,90 @@
+"""examples/warehouse: the coordination net of the Salerno layout, generated and run against the plant model."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pn2plc.errors import Pn2plcError
+from pn2plc.io.yamldoc import load_yaml_text
+from pn2plc.sim import closed_loop
+from pn2plc.sim.warehouse_layout import build_layout, load_layout
+from pn2plc.sim.warehouse_net import net_text
+
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "warehouse"
+NET = EXAMPLE / "net.yaml"
+PLANT = EXAMPLE / "plant.py"
+
+
+def test_net_yaml_is_generated_from_the_layout():
+    layout = load_layout(EXAMPLE / "layout.yaml")
+    assert NET.read_text(encoding="utf-8") == net_text(layout, "layout.yaml")
+
+
+@pytest.fixture(scope="module")
+def thesis_run():
+    net = closed_loop._net(NET)
+    scenario = closed_loop._scenario(PLANT, "thesis", None)
+    return net, closed_loop.run(net, plant_file=PLANT, seconds=45.0, scenario=scenario, record_markings=True)
+
+
+def test_thesis_scenario_paths_and_shortest_come_from_the_fbs(thesis_run):
+    _net, result = thesis_run
+    found = result.plant.summary()
+    assert found["paths"] == 27
+    shortest = found["shortest"]
+    assert shortest["location"] == "B11" and shortest["nodes"][0] == "A1" and shortest["nodes"][-1] == "B11"
+    assert "B1" in shortest["nodes"] or "B2" in shortest["nodes"]
+    assert found["first_search"]["complete"] and found["first_search"]["ties"] == 2
+
+
+def test_the_closed_loop_keeps_two_sus_off_one_segment_in_every_scan(thesis_run):
+    net, result = thesis_run
+    index = {p.name: i for i, p in enumerate(net.places)}
+    segments = [c for c in net.constraints if c.name.startswith("seg_")]
+    assert len(segments) == len(load_layout(EXAMPLE / "layout.yaml").nodes) - 1
+    assert len(result.markings) == result.summary["scans"]
+    rows = np.zeros((len(segments), len(net.places)), dtype=np.int64)
+    for r, c in enumerate(segments):
+        for p, w in c.coeffs.items():
+            rows[r, index[p]] = w
+    bounds = np.array([c.bound for c in segments])
+    held = (np.asarray(result.markings, dtype=np.int64) @ rows.T) <= bounds
+    assert held.all(), [segments[r].name for r in np.nonzero(~held.all(axis=0))[0]]
+    # the SUs really moved: some reached a storage location, none ever shared a belt
+    summary = result.plant.summary()
+    assert summary["missions_completed"] >= 1 and summary["missions_started"] >= 2
+    assert result.summary["violations"] == {"collision": 0}
+    assert result.summary["faults"] == 0 and not result.summary["deadlock"]
+    tracked = [index[f"at_{n.name}"] for n in load_layout(EXAMPLE / "layout.yaml").nodes]
+    assert np.asarray(result.markings)[:, tracked].sum(axis=1).max() >= 2  # several SUs in the warehouse at once
+
+
+def test_simulate_command_prints_the_warehouse_summary(tmp_path, capsys):
+    from pn2plc.cli import main
+
+    plot = tmp_path / "warehouse.svg"
+    code = main(["simulate", str(NET), "--engine", "st", "--plant", str(PLANT), "--seconds", "8",
+                 "--scenario", "thesis", "--plot", str(plot), "--json"])
+    assert code == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["paths"] == 27 and summary["shortest"]["location"] == "B11"
+    assert summary["collisions"] == 0 and summary["scenario"] == "thesis"
+    assert plot.read_bytes().startswith(b"<?xml") or plot.read_bytes().startswith(b"<svg")
+
+
+@pytest.mark.parametrize("text, where", [
+    ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\nlinks:\n  - [A1, B9]\n",
+     "<input>:6:10: links[0]: node 'B9' is not in 'nodes'"),
+    ("name: x\npitch: 1\nnodes:\n  A1: {type: lift, level: 1, length: 10}\n",
+     "<input>:4:14: node 'A1': type must be one of input, conveyor, storage, diverter, elevator"),
+    ("name: x\npitch: 0\nnodes:\n  A1: {type: input, level: 1, length: 10}\n",
+     "<input>:2:8: pitch must be a whole number from 1 to 32767"),
+    ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\nscenarios:\n  s: {candidates: [A1]}\n",
+     "<input>:6:20: scenario 's': 'A1' is not a storage location"),
+])
+def test_bad_layouts_are_refused_with_their_place(text, where):
+    with pytest.raises(Pn2plcError) as info:
+        build_layout(load_yaml_text(text))
+    assert str(info.value) == where

@@ -1,8 +1,9 @@
 """Compile an emitted artefact natively: IEC text -> iec2c (matiec) -> C -> gcc, with the driver.
 
-The ``iec`` target's file is compiled as it is; the ``plcopen`` XML goes through
-Beremiz's generator first (a process of its own, see beremiz_st.py). Stand-ins for
-external FB types come first in the text iec2c reads. Every diagnostic of iec2c is
+The ``iec`` target's file is compiled as it is (it declares its own stand-ins for
+external FB types); the ``plcopen`` XML goes through Beremiz's generator first (a
+process of its own, see beremiz_st.py), and the same ed. 2 stand-ins
+(:mod:`pn2plc.codegen.stand_ins`) come before its text. Every diagnostic of iec2c is
 a defect of the emitted code; so is a gcc warning in the C that iec2c made of it
 (``warnings`` lists them; ``strict`` makes them errors).
 """
@@ -24,14 +25,13 @@ TARGETS = ("iec", "plcopen")
 # iec2c's configuration template declares `BOOL retain; retain = 0;` in every init function, whatever
 # the input: gcc -Wall's note on it is about matiec, not about the emitted code
 TEMPLATE_WARNING = re.compile(r"variable .retain. set but not used")
-STANDINS_FILE = "standins.st"
 
 
 @dataclass
 class Build:
     binary: Path
     layout: Layout
-    source: Path  # the IEC text iec2c compiled (stand-ins first)
+    source: Path  # the IEC text iec2c compiled
     warnings: list = field(default_factory=list)  # gcc warnings located in the C made from the IEC text
 
 
@@ -63,7 +63,7 @@ def iec_text(project, toolchain, folder: Path) -> str:
 def compile_project(project, net_paths, toolchain, folder: Path, dt_ms: int, opt: str = DEFAULT_OPT,
                     strict: bool = False) -> Build:
     """``net_paths``: (inputs, outputs) IEC paths of the program (see equivalence.program_paths)."""
-    from pn2plc.native.standins import standin_source
+    from pn2plc.codegen.stand_ins import stand_in_texts
 
     folder.mkdir(parents=True, exist_ok=True)
     text = iec_text(project, toolchain, folder)
@@ -72,7 +72,8 @@ def compile_project(project, net_paths, toolchain, folder: Path, dt_ms: int, opt
                           "iec2c compiles nothing without one", file=next(iter(project.files)))
     source = folder / "program.st"
     # the iec file carries its own stand-ins (mapping.json lists them); the plcopen XML has none
-    standins = "" if "stand_ins" in project.mapping else standin_source(project.plan) + "\n"
+    standins = "" if "stand_ins" in project.mapping else \
+        "".join(f"{part}\n\n" for part in stand_in_texts(project.plan, project.mapping["target"]).values())
     source.write_text(standins + text, encoding="utf-8")
     c_dir = folder / "c"
     c_dir.mkdir(exist_ok=True)

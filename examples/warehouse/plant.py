@@ -38,10 +38,11 @@ DAY_S = 600.0
 
 
 class SU:
-    __slots__ = ("id", "weight", "form", "node", "pos", "dest", "stored_at", "leave_at", "route_len")
+    __slots__ = ("id", "weight", "form", "node", "pos", "dest", "stored_at", "leave_at", "route_len", "since")
 
-    def __init__(self, number, weight, form, node, pos):
+    def __init__(self, number, weight, form, node, pos, since):
         self.id, self.weight, self.form, self.node, self.pos = number, weight, form, node, pos
+        self.since = since  # when it came onto its node
         self.dest = None
         self.stored_at = None
         self.leave_at = None
@@ -79,6 +80,9 @@ class WarehousePlant:
         self.missions_completed = 0
         self.retrieved = 0
         self.actuators = {}
+        self.stays = []  # (SU, node, from s, to s), for the picture
+        self.outages = [(name, 0.0, math.inf) for name in self.out_of_order]
+        self.costs = []  # (s, EUR/kWh) once a second
 
     # ------------------------------------------------------------------ the day
     def energy_cost(self, t=None) -> float:
@@ -182,6 +186,8 @@ class WarehousePlant:
             if len(self.on(name)) > 1:
                 self._violate("collision")
         self._energy(dt)
+        if not self.costs or self.time_s >= self.costs[-1][0] + 1.0 - 1e-9:
+            self.costs.append((round(self.time_s, 3), self.energy_cost()))
         self._infeed()
         self._retrieve(rt)
         self._failures()
@@ -201,7 +207,8 @@ class WarehousePlant:
         if receiver is None:
             su.pos = float(exit_at)  # it waits at the exit, the belt slips under it
             return
-        su.node, su.pos = receiver, max(0.0, pos - exit_at)
+        self.stays.append((su.id, su.node, su.since, self.time_s))
+        su.node, su.pos, su.since = receiver, max(0.0, pos - exit_at), self.time_s
         if self.nodes[receiver].type == "storage" and receiver == su.dest:
             su.stored_at = self.time_s
 
@@ -237,7 +244,7 @@ class WarehousePlant:
         if self.arrival_at is not None and self.time_s >= self.arrival_at and not self.on("A1"):
             weight = round(self.rng.uniform(2.0, 60.0), 1)
             form = self.rng.choice((1, 1, 2, 3))
-            self.sus.append(SU(self.next_id, weight, form, "A1", self.nodes["A1"].length - 1.0))
+            self.sus.append(SU(self.next_id, weight, form, "A1", self.nodes["A1"].length - 1.0, self.time_s))
             self.next_id += 1
             self.arrival_at = None
 
@@ -247,6 +254,7 @@ class WarehousePlant:
                 su.leave_at = self.time_s + self.rng.uniform(*self.dwell_s)
                 self.missions_completed += 1
             if su.leave_at is not None and self.time_s >= su.leave_at:
+                self.stays.append((su.id, su.node, su.since, self.time_s))
                 self.sus.remove(su)
                 self.retrieved += 1
 
@@ -259,6 +267,7 @@ class WarehousePlant:
         if idle:
             name = self.rng.choice(idle)
             self.out_of_order[name] = self.time_s + self.rng.uniform(*self.failure_s)
+            self.outages.append((name, self.time_s, self.out_of_order[name]))
 
     def _violate(self, rule):
         self.violations[rule] += 1
@@ -286,6 +295,17 @@ class WarehousePlant:
             "energy_kwh": round(self.energy_kwh, 6),
             "energy_cost_eur": round(self.energy_eur, 6),
         }
+
+
+    def write_svg(self, path) -> None:
+        """The timeline picture: every SU's stays on the nodes, the outages, the energy cost."""
+        from pn2plc.sim.warehouse_timeline import write_svg
+
+        now = self.time_s
+        stays = self.stays + [(su.id, su.node, su.since, now) for su in self.sus]
+        outages = [(name, start, min(stop, now)) for name, start, stop in self.outages]
+        write_svg(self.layout, sorted(stays), sorted(outages), self.costs, now, path,
+                  title=f"{self.layout.name} warehouse: stock units on the nodes, {self.missions_completed} stored")
 
 
 def create_plant(**options) -> WarehousePlant:

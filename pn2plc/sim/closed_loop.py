@@ -301,7 +301,10 @@ def simulate_file(net_path, plant_file, *, seconds: float = DEFAULT_SECONDS, tar
     result = run(net, plant_file=plant_file, target=target, style=style, seconds=seconds, dt_ms=dt_ms,
                  scenario=chosen, stall_seconds=min(stall_seconds, seconds))
     if plot is not None:
-        write_svg(result.timeline, plot, title=f"{net.name}: services, levels and temperatures")
+        if hasattr(result.plant, "write_svg"):  # a plant with a picture of its own (the warehouse's SUs)
+            result.plant.write_svg(plot)
+        else:
+            write_svg(result.timeline, plot, title=f"{net.name}: services, levels and temperatures")
     summary = dict(result.summary)
     if hasattr(result.plant, "summary"):  # what the plant model observed (e.g. the warehouse's missions)
         summary.update({k: v for k, v in result.plant.summary().items() if k not in summary})

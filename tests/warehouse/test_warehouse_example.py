@@ -71,7 +71,8 @@ def test_simulate_command_prints_the_warehouse_summary(tmp_path, capsys):
     summary = json.loads(capsys.readouterr().out)
     assert summary["paths"] == 27 and summary["shortest"]["location"] == "B11"
     assert summary["collisions"] == 0 and summary["scenario"] == "thesis"
-    assert plot.read_bytes().startswith(b"<?xml") or plot.read_bytes().startswith(b"<svg")
+    picture = plot.read_text(encoding="utf-8")
+    assert picture.startswith("<?xml") and "<title>SU 1 on A1 " in picture and "<title>B4 out of order" in picture
 
 
 @pytest.mark.parametrize("text, where", [

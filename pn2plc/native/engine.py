@@ -1,9 +1,10 @@
 """The emitted program compiled by matiec and gcc, run by its driver process, scan by scan.
 
 It has the interface of the embedded runtime's ``EmittedEngine`` (``scan``, ``observe``,
-``snapshot``, ``restore``), so ``verify`` and ``simulate`` drive either; besides, ``run``
-takes a whole input trace in one exchange and ``expand`` a state's input combinations,
-so a check pays the pipe once per trace or per state, not once per scan.
+``snapshot``, ``restore``), so ``verify`` and ``simulate`` drive either; besides,
+``expand`` runs a slice of a state's input combinations in one exchange, so an exhaustive
+check pays the pipe once per slice, not once per scan, and ``repeat`` loops inside the
+driver (a benchmark's scans, without the pipe).
 """
 
 from __future__ import annotations
@@ -19,7 +20,6 @@ from typing import Mapping, Sequence
 from pn2plc.errors import Pn2plcError
 from pn2plc.semantics import ScanRecord
 
-BATCH = 4096  # scans per exchange of a long trace: the rows and records of one batch stay small
 EXPAND_CHUNK = 1024  # input combinations per exchange of a search; slots 0.. of the driver are their scratch
 
 
@@ -110,18 +110,10 @@ class NativeEngine:
         self._send(b"S" + struct.pack("<I", 1) + self._row(inputs))
         return self._to_record(self._records(1)[0])
 
-    def run(self, rows: Sequence[Mapping[str, bool]]) -> list[ScanRecord]:
-        """One record per row, exchanged in batches (only without standard FB outputs to observe:
-        those rows depend on the scan before)."""
-        out = []
-        for start in range(0, len(rows), BATCH):
-            chunk = rows[start:start + BATCH]
-            self._send(b"S" + struct.pack("<I", len(chunk)) + b"".join(self._row(r) for r in chunk))
-            out += [self._to_record(values) for values in self._records(len(chunk))]
-        return out
-
     def repeat(self, rows: Sequence[Mapping[str, bool]], scans: int) -> ScanRecord:
         """``scans`` scans on ``rows`` in turn inside the driver; the record of the last one."""
+        if not rows or scans < 1:
+            raise ValueError("repeat needs at least one row and one scan")
         self._send(b"R" + struct.pack("<II", scans, len(rows)) + b"".join(self._row(r) for r in rows))
         self.scan_index += scans - 1
         return self._to_record(self._records(1)[0])

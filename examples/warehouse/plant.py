@@ -17,8 +17,11 @@ Physics: an SU moves on a belt whose motor runs; at the end of the belt (at
 the divert point when the diverter is set) it crosses to the exit the node's
 transfer is set to (its ``OUTLET`` output: belt direction, divert or transfer
 unit), when that node's belt runs and, for an elevator, its car is level with
-it; otherwise it waits there. Physical rule, counted per scan:
-``collision`` - two SUs on one belt. What the FBs computed (paths, routes) is read
+it; otherwise it waits there. Physical rules, counted per scan:
+``collision`` - two SUs on one belt; ``overspeed`` - a belt carries an SU
+faster than the SU stands (``su_limit``: by form factor 1.0, 0.6, 0.35 m/s,
+less for SUs over 20 kg; what the SU's data sheet says, which the FBs only
+know from the RFID tag). What the FBs computed (paths, routes) is read
 for the summary only, never to move an SU.
 """
 
@@ -31,10 +34,16 @@ from pathlib import Path
 from pn2plc.sim.warehouse_layout import load_layout
 
 LAYOUT = load_layout(Path(__file__).resolve().parent / "layout.yaml")
-RULES = ("collision",)
+RULES = ("collision", "overspeed")
 ZONE_CM = 15.0  # photocell reach
 LEVEL_S = 2.0  # elevator travel time per level
 DAY_S = 600.0
+
+
+def su_limit(su) -> float:
+    """The highest belt speed an SU stands (m/s), by its form factor and weight."""
+    v = {1: 1.0, 2: 0.6}.get(su.form, 0.35)
+    return v * 20.0 / su.weight if su.weight > 20.0 else v
 
 
 class SU:
@@ -183,8 +192,11 @@ class WarehousePlant:
         for su in list(self.sus):
             self._move(su, dt)
         for name in self.nodes:
-            if len(self.on(name)) > 1:
+            sus = self.on(name)
+            if len(sus) > 1:
                 self._violate("collision")
+            if act[name]["MOTOR"] and any(act[name]["SPEED"] > su_limit(su) * (1 + 1e-6) for su in sus):
+                self._violate("overspeed")
         self._energy(dt)
         if not self.costs or self.time_s >= self.costs[-1][0] + 1.0 - 1e-9:
             self.costs.append((round(self.time_s, 3), self.energy_cost()))
@@ -292,6 +304,7 @@ class WarehousePlant:
             "retrieved": self.retrieved,
             "path_lengths_cm": list(self.path_lengths),
             "collisions": self.violations["collision"],
+            "overspeed_scans": self.violations["overspeed"],
             "energy_kwh": round(self.energy_kwh, 6),
             "energy_cost_eur": round(self.energy_eur, 6),
         }

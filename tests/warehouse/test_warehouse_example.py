@@ -55,7 +55,7 @@ def test_the_closed_loop_keeps_two_sus_off_one_segment_in_every_scan(thesis_run)
     # the SUs really moved: some reached a storage location, none ever shared a belt
     summary = result.plant.summary()
     assert summary["missions_completed"] >= 1 and summary["missions_started"] >= 2
-    assert result.summary["violations"] == {"collision": 0}
+    assert result.summary["violations"] == {"collision": 0, "overspeed": 0}  # and every SU at its safe speed
     assert result.summary["faults"] == 0 and not result.summary["deadlock"]
     tracked = [index[f"at_{n.name}"] for n in load_layout(EXAMPLE / "layout.yaml").nodes]
     assert np.asarray(result.markings)[:, tracked].sum(axis=1).max() >= 2  # several SUs in the warehouse at once

@@ -61,6 +61,15 @@ def test_the_closed_loop_keeps_two_sus_off_one_segment_in_every_scan(thesis_run)
     assert np.asarray(result.markings)[:, tracked].sum(axis=1).max() >= 2  # several SUs in the warehouse at once
 
 
+def test_the_generated_program_behaves_like_the_reference_engine():
+    from pn2plc.equivalence import Options, verify_random
+
+    net = closed_loop._net(NET)
+    result = verify_random(net, Options(target="codesys", style="flat"), runs=2, scans=300, seed=3)
+    assert result.divergence is None and result.cases == 600
+    assert len(result.fired) > len(net.transitions) // 2  # the random traces exercise most of the net
+
+
 def test_simulate_command_prints_the_warehouse_summary(tmp_path, capsys):
     from pn2plc.cli import main
 

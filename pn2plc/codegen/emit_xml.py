@@ -270,8 +270,11 @@ def _pou(p: iec.Pou, texts, vendor: bool) -> dict:
     return view
 
 
-def emit(project: iec.Project, *, vendor: bool, creation: str, product_version: str = "pn2plc") -> bytes:
-    """The whole project as one XML document (bytes, BOM first for codesys)."""
+def emit(project: iec.Project, *, vendor: bool, creation: str, product_version: str = "pn2plc",
+         configuration: dict | None = None) -> bytes:
+    """The whole project as one XML document (bytes, BOM first for codesys). ``configuration``:
+    {configuration, resource, task, interval, instance, program} names of the one configuration
+    in ``instances`` (None: an empty ``configurations``)."""
     from pn2plc import __version__
 
     texts = _Texts()
@@ -312,7 +315,7 @@ def emit(project: iec.Project, *, vendor: bool, creation: str, product_version: 
     xml = render("plcopen/project.xml.j2", namespace=NS_CODESYS if vendor else NS_TC6, vendor=vendor,
                  product_name="pn2plc", product_version=f"{product_version} {__version__}",
                  creation=creation, content_name=f"{project.name}.project", data_types=dts, pous=pous,
-                 interfaces=itfs, structure=structure, sfc_flags=SFC_FLAGS,
+                 interfaces=itfs, structure=structure, sfc_flags=SFC_FLAGS, configuration=configuration,
                  # Texts sit in an XHTML element: CODESYS writes <xhtml>; Beremiz/OpenPLC read only <p>.
                  text_element="xhtml" if vendor else "p")
     # Macros leave blank lines where optional parts are absent; code texts are still tokens here.

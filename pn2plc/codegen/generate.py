@@ -22,6 +22,9 @@ input -> same bytes)::
                         uncontrollable: edge, fault (FAULT[k]), signal {origin, path}
                         timed:          delay_ms, timer (PN_TMR[k]; PN_TMR_k on the plcopen target)}}
     instances  {name: {name: IEC name, type, external, call: event|always|never, line}}
+    configuration  (iec, plcopen) {configuration, resource, task, instance, interval}: the names of
+               the one configuration, its task and program instance, the interval an IEC literal
+    stand_ins  (iec) the types the file declares as interface-only stand-ins of external FB types
 
 A harness drives ``inputs`` by name, overwrites ``signal.path`` of FB-driven
 events before each scan, and reads markings, requests and FAULT flags by path.

@@ -59,8 +59,12 @@ class Target:
 
     @classmethod
     def mapping_extra(cls, plan, options) -> dict:
-        """Keys this target adds to mapping.json after ``instances``."""
-        return {}
+        """Keys this target adds to mapping.json after ``instances``: the configuration's names."""
+        if not cls.configuration:
+            return {}
+        names = configuration_of(plan, options)
+        names.pop("program")
+        return {"configuration": names}
 
     @classmethod
     def warnings(cls, plan) -> tuple:
@@ -70,6 +74,19 @@ class Target:
     @classmethod
     def check_plan(cls, plan) -> None:
         """Refuse what the target cannot write for this net (a located Pn2plcError)."""
+
+
+# The configuration of the targets that write one (``configuration`` True): one resource, one cyclic
+# task of interval ``--dt``, one instance of the program. Project-scope names, so the plan reserves them.
+CONFIGURATION_NAMES = {"configuration": "PN_CONFIGURATION", "resource": "PN_RESOURCE", "task": "PN_TASK",
+                       "instance": "PN_PROGRAM"}
+
+
+def configuration_of(plan, options) -> dict:
+    """The names of the configuration, the task interval as an IEC literal and the program type."""
+    from pn2plc.model import format_duration
+
+    return {**CONFIGURATION_NAMES, "interval": format_duration(options.dt_ms), "program": plan.program}
 
 
 _REGISTRY: dict[str, type[Target]] = {}

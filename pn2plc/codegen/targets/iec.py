@@ -22,11 +22,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from pn2plc.codegen.targets.base import Target, register
+from pn2plc.codegen.targets.base import CONFIGURATION_NAMES, Target, configuration_of, register
 from pn2plc.errors import Pn2plcError
-
-CONFIGURATION = {"configuration": "PN_CONFIGURATION", "resource": "PN_RESOURCE", "task": "PN_TASK",
-                 "instance": "PN_PROGRAM"}
 
 
 @register
@@ -42,7 +39,7 @@ class Iec(Target):
     service_form = None
     container = "st-file"
     configuration = True
-    reserved = tuple(CONFIGURATION.values())
+    reserved = tuple(CONFIGURATION_NAMES.values())
 
     @classmethod
     def check_plan(cls, plan) -> None:
@@ -78,7 +75,7 @@ class Iec(Target):
         marked = render("st/pou.st.j2", p=pou_view(program, body="\0"), header="")
         first_line = before.count("\n") + marked[:marked.index("\0")].count("\n") + 1
         parts.append(pou_text(program).rstrip("\n"))
-        parts.append(configuration_text(plan.program, options.dt_ms))
+        parts.append(configuration_text(configuration_of(plan, options)))
         name = f"{file_stem(project.name)}.st"
         return {name: ("\n".join(parts) + "\n").encode("utf-8")}, name, first_line
 
@@ -92,19 +89,13 @@ class Iec(Target):
 
     @classmethod
     def mapping_extra(cls, plan, options) -> dict:
-        from pn2plc.model import format_duration
-
-        return {"configuration": {**CONFIGURATION, "interval": format_duration(options.dt_ms)},
-                "stand_ins": list(cls.stand_ins(plan))}
+        return {**super().mapping_extra(plan, options), "stand_ins": list(cls.stand_ins(plan))}
 
 
-def configuration_text(program: str, dt_ms: int) -> str:
-    from pn2plc.model import format_duration
-
-    c = CONFIGURATION
+def configuration_text(c: dict) -> str:
     return "\n".join([f"CONFIGURATION {c['configuration']}",
                       f"    RESOURCE {c['resource']} ON PLC",
-                      f"        TASK {c['task']}(INTERVAL := {format_duration(dt_ms)}, PRIORITY := 0);",
-                      f"        PROGRAM {c['instance']} WITH {c['task']} : {program};",
+                      f"        TASK {c['task']}(INTERVAL := {c['interval']}, PRIORITY := 0);",
+                      f"        PROGRAM {c['instance']} WITH {c['task']} : {c['program']};",
                       "    END_RESOURCE",
                       "END_CONFIGURATION"])

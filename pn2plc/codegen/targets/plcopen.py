@@ -3,11 +3,13 @@
 What IEC 61131-3 ed. 2 compilers such as matiec (Beremiz, OpenPLC) accept: ed. 3
 references (``REF``, ``REF_TO``) that the program assigns every scan (matiec has
 no reference initialisers), one TON per timed transition (no arrays of FB
-instances), standard FB pins spelled the standard's way."""
+instances), standard FB pins spelled the standard's way. ``instances`` holds one
+configuration (a resource, a task of interval ``--dt``, the program instance), so
+that Beremiz's generator emits a complete program from the XML alone."""
 
 from __future__ import annotations
 
-from pn2plc.codegen.targets.base import Target, register
+from pn2plc.codegen.targets.base import CONFIGURATION_NAMES, Target, configuration_of, register
 
 
 @register
@@ -22,6 +24,8 @@ class Plcopen(Target):
     vendor_pins = False
     service_form = None
     container = "xml"
+    configuration = True  # Beremiz's generator emits a complete program only with one
+    reserved = tuple(CONFIGURATION_NAMES.values())
     # Siemens TIA Portal's limit for a block name with its namespace (SIMATIC AX "AX2TIA" manual,
     # "Maximum name length for namespace and blocks"; TIA Portal tag names allow 128), the smallest
     # documented by a current vendor; pn2plc has no source for older tools' smaller limits.
@@ -34,6 +38,6 @@ class Plcopen(Target):
         from pn2plc.codegen.names import file_stem
 
         data = emit(project, vendor=False, creation=creation_datetime(options),
-                    product_version=options.product_version)
+                    product_version=options.product_version, configuration=configuration_of(plan, options))
         name = f"{file_stem(project.name)}.xml"
         return {name: data}, name, 1

@@ -467,6 +467,14 @@ END_IF;</p>
     </pous>
   </types>
   <instances>
-    <configurations />
+    <configurations>
+      <configuration name="PN_CONFIGURATION">
+        <resource name="PN_RESOURCE">
+          <task name="PN_TASK" interval="T#10ms" priority="0">
+            <pouInstance name="PN_PROGRAM" typeName="CELL_COORDINATION" />
+          </task>
+        </resource>
+      </configuration>
+    </configurations>
   </instances>
 </project>

@@ -921,6 +921,14 @@ END_IF;</p>
     </pous>
   </types>
   <instances>
-    <configurations />
+    <configurations>
+      <configuration name="PN_CONFIGURATION">
+        <resource name="PN_RESOURCE">
+          <task name="PN_TASK" interval="T#10ms" priority="0">
+            <pouInstance name="PN_PROGRAM" typeName="SILOS_COORDINATION" />
+          </task>
+        </resource>
+      </configuration>
+    </configurations>
   </instances>
 </project>

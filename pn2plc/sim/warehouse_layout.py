@@ -167,7 +167,17 @@ def _scenario(doc, layout, name, raw) -> dict:
         if key not in out:
             raise doc.error(f"unknown key '{key}'; allowed: candidates, out_of_order, elevators", where + (key,),
                             key=True, element=element)
-        items = list(value.items()) if isinstance(value, dict) else list(enumerate(value or ()))
+        if key == "elevators":
+            if not isinstance(value, dict):
+                raise doc.error("elevators maps elevator names to the level their car stands at", where + (key,),
+                                element=element)
+            items = list(value.items())
+            for k, level in items:
+                _positive_int(doc, level, where + (key, k), f"the level of '{k}'", element)
+        else:
+            if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+                raise doc.error(f"{key} is a list of node names", where + (key,), element=element)
+            items = list(enumerate(value))
         for k, item in items:
             node = k if key == "elevators" else item
             if node not in names:

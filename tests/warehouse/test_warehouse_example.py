@@ -93,6 +93,8 @@ def test_simulate_command_prints_the_warehouse_summary(tmp_path, capsys):
      "<input>:2:8: pitch must be a whole number from 1 to 32767"),
     ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\nscenarios:\n  s: {candidates: [A1]}\n",
      "<input>:6:20: scenario 's': 'A1' is not a storage location"),
+    ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\nscenarios:\n  s: {out_of_order: 3}\n",
+     "<input>:6:21: scenario 's': out_of_order is a list of node names"),
 ])
 def test_bad_layouts_are_refused_with_their_place(text, where):
     with pytest.raises(Pn2plcError) as info:

@@ -327,7 +327,9 @@ def create_plant(**options) -> WarehousePlant:
 
 
 def scenario(name: str):
-    """The warehouse's own scenarios for ``--scenario``: ``thesis`` (section 6.2.3) and ``nominal``."""
+    """The warehouse's scenarios for ``--scenario``: ``thesis`` (section 6.2.3) and ``nominal``
+    (the silo cell's fault scenarios do not apply to this plant)."""
+    from pn2plc.errors import Pn2plcError
     from pn2plc.sim.faults import Scenario
 
     if name == "thesis":
@@ -336,4 +338,5 @@ def scenario(name: str):
                                "candidates": "B4, B5, B6, B10, B11"})
     if name == "nominal":
         return Scenario("nominal")
-    return None
+    raise Pn2plcError(f"unknown scenario {name!r} for the warehouse plant; known: thesis, nominal",
+                      file=__file__)

@@ -100,3 +100,12 @@ def test_bad_layouts_are_refused_with_their_place(text, where):
     with pytest.raises(Pn2plcError) as info:
         build_layout(load_yaml_text(text))
     assert str(info.value) == where
+
+
+def test_an_unknown_scenario_is_refused_before_the_run(capsys):
+    from pn2plc.cli import main
+
+    code = main(["simulate", str(NET), "--engine", "st", "--plant", str(PLANT), "--scenario", "stuck_full"])
+    assert code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"pn2plc: {PLANT}: unknown scenario 'stuck_full' for the warehouse plant; known: thesis, nominal"]

@@ -99,6 +99,8 @@ def test_random_nets_run_natively_as_the_reference(toolchain, drawn):
 
 def test_enough_random_nets_were_checked():
     """The strategy draws nets that do things; at least 50 per route fired something."""
+    if not any(key.startswith("random nets") for key in CHECKED) and "random cases (scans compared)" not in CHECKED:
+        pytest.skip("test_random_nets_run_natively_as_the_reference was not selected in this run")
     for route in ROUTES:
         assert CHECKED.get(f"random nets checked ({route})", 0) >= 50, CHECKED
 

@@ -25,6 +25,9 @@ class Ctx:
         self.ret_expr = None        # what RETURN returns
         self.loops = []             # stack of (kind, continue-code lines)
         self.method = None
+        self.counted = {}           # FOR variable of an enclosing counted loop -> (local, type, value span)
+        self.arrays = None          # in a body that calls nothing: array attribute of s -> its local
+        self.rebound = set()        # arrays the body assigns whole before reaching an element
 
     def err(self, msg, pos=None):
         p = pos or self.pos

@@ -38,6 +38,11 @@ class Compiler(StatementsMixin, ExpressionsMixin, CallsMixin):
         for line in text.split("\n"):
             self.lines.append("    " * indent + line)
             self.locs.append(loc)
+            if line.startswith("def ") and line.endswith(":"):
+                # the statement counter is a plain global of the runtime's namespace: cheaper to
+                # add to than an item of a list, and every generated function may count
+                self.lines.append("    " * (indent + 1) + "global _steps")
+                self.locs.append(loc)
 
     def source(self) -> str:
         return "\n".join(self.lines) + "\n"
@@ -196,11 +201,36 @@ class Compiler(StatementsMixin, ExpressionsMixin, CallsMixin):
                 ctx.pos = v.decl.pos
                 self.gen_init(2, LV("attr", v.type, "s", v.pyname), v.type, v.decl.init, ctx)
         if pou.body.language == "ST":
-            self.gen_block(2, pou.body.stmts, ctx)
+            if not self._gen_cached_body(pou.body.stmts, ctx):
+                self.gen_block(2, pou.body.stmts, ctx)
         elif pou.body.language == "SFC":
             self.gen_sfc(pt, ctx)
         else:
             self.emit(2, f"_no_code({(pou.body.language + ' body of ' + pou.name)!r})", ctx, pou.pos)
+
+    def _gen_cached_body(self, stmts, ctx) -> bool:
+        """A body that calls nothing reaches each array of its instance through a local taken once
+        per call (``_a_M = s.M``) instead of an attribute load per element access. Only calls
+        (an FB, method, property, function), pointer writes and whole-instance assignments could
+        make the attribute hold another list while the body runs: with any of them, False and
+        nothing emitted. A whole-array assignment in the body refreshes its local."""
+        if not _calls_nothing(stmts):
+            return False
+        start, warned = len(self.lines), len(self.sym.warnings)
+        self.emit(2, "pass", ctx)                          # becomes the loads, once they are known
+        ctx.arrays = {}
+        try:
+            self.gen_block(2, stmts, ctx)
+        finally:
+            arrays, ctx.arrays = ctx.arrays, None
+        code = "\n".join(self.lines[start + 1:])
+        if any(out in code for out in (".set(", "._assign(", ".pget_", ".pset_", "._body(")):
+            del self.lines[start:], self.locs[start:], self.sym.warnings[warned:]
+            return False
+        if arrays:
+            loads = ", ".join(f"s.{name}" for name in arrays)
+            self.lines[start] = f"        {', '.join(arrays.values())}, = {loads},"
+        return True
 
     def gen_action(self, pt, pou, a):
         actx = Ctx(self, pt, f"{pou.name}.{a.name}", pou.file, "action")
@@ -407,6 +437,37 @@ class Compiler(StatementsMixin, ExpressionsMixin, CallsMixin):
             return
         self.flush(ind, ctx)
         self.emit(ind, lv.set(self.convert(code, vt, t, ctx)), ctx)
+
+
+_CALLS = (A.Call, A.CallStmt, A.Label, A.Jmp)
+_CHILD_FIELDS: dict[type, tuple] = {}      # node class -> its fields that may hold nodes
+
+
+def _calls_nothing(stmts) -> bool:
+    """No call of any kind (FB, function, method, ADR), no REF= and no jump in the statements."""
+    stack = [stmts]
+    pop, extend, append = stack.pop, stack.extend, stack.append
+    while stack:
+        node = pop()
+        kind = type(node)
+        if kind is list:
+            extend(node)
+            continue
+        if kind is tuple:                      # IF/CASE branches: (condition or labels, statements)
+            extend(node)
+            continue
+        names = _CHILD_FIELDS.get(kind)
+        if names is None:
+            if not hasattr(node, "__dataclass_fields__"):
+                continue
+            if isinstance(node, _CALLS):
+                return False
+            names = _CHILD_FIELDS[kind] = tuple(f for f in node.__dataclass_fields__ if f not in ("pos", "name", "op"))
+        if kind is A.Assign and node.op == "REF=":
+            return False
+        for f in names:
+            append(getattr(node, f))
+    return True
 
 
 def _addressed_names(stmts) -> set:

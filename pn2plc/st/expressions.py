@@ -2,10 +2,24 @@
 
 from __future__ import annotations
 
+import re
+
 from pn2plc.st import ast as A
 from pn2plc.st import types as T
 from pn2plc.st.codeutil import LV, _f32, _float_lit, _is_simple, wrap
 from pn2plc.st.symbols import NotConstant
+
+_MAX_OR_TERMS = 64          # of a longer OR chain, the first 64 terms are compared at once
+_PLAIN = re.compile(r"(?:[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*|\[\d+\])*|-?\d+|True|False)\Z")
+
+
+def _plain_node(node) -> bool:
+    """A variable, member, element at a literal index, or literal: reading it cannot fault."""
+    while isinstance(node, (A.Member, A.Index)):
+        if isinstance(node, A.Index) and not all(isinstance(i, A.Lit) for i in node.indexes):
+            return False
+        node = node.obj
+    return isinstance(node, (A.Name, A.Lit))
 
 
 class ExpressionsMixin:
@@ -120,6 +134,9 @@ class ExpressionsMixin:
     # ------------------------------------------------------------------ names
     def lookup(self, name, ctx, pos):
         """What a bare name means here: an LV (variable) or a tagged tuple."""
+        if name in ctx.counted:                   # read only in the loop: its Python range variable
+            local, vt, _ = ctx.counted[name]
+            return LV("local", vt, local)
         if name in ctx.locals:
             vi = ctx.locals[name]
             if vi.local and vi.framed:
@@ -324,6 +341,9 @@ class ExpressionsMixin:
         base = self.lvalue(e.obj, ctx)
         t = base.type
         code = base.get()
+        if ctx.arrays is not None and base.kind == "attr" and base.a == "s" and t.kind == "array" \
+                and base.b not in ctx.rebound:
+            code = ctx.arrays.setdefault(base.b, f"_a_{base.b}")
         if t.kind == "opaque":
             for ix in e.indexes:
                 self.expr(ix, ctx)
@@ -365,6 +385,11 @@ class ExpressionsMixin:
             ic, it = self.expr(ix, ctx)
             if it.kind not in ("int", "enum", "opaque"):
                 raise ctx.err(f"an array index must be an integer, found {it.name}", getattr(ix, "pos", e.pos))
+            span = ctx.counted[ix.name][2] if isinstance(ix, A.Name) and ix.name in ctx.counted else None
+            if span is not None and lo <= span[0] and span[1] <= hi:
+                off = f"({ic} - {lo})" if lo else ic   # a counted loop's variable inside the bounds
+                parts.append(f"{off} * {sd}" if sd != 1 else off)
+                continue
             if not _is_simple(ic):
                 tmp = ctx.temp("i")
                 ic = f"({tmp} := {ic})"
@@ -533,6 +558,10 @@ class ExpressionsMixin:
 
     def ex_Binary(self, e, ctx):
         op = e.op
+        if op == "OR":
+            changed = self._any_differs(e, ctx)
+            if changed is not None:
+                return changed, T.BOOL
         lc, lt = self.expr(e.left, ctx)
         rc, rt = self.expr(e.right, ctx)
         if lt.kind == "opaque" or rt.kind == "opaque":
@@ -602,6 +631,32 @@ class ExpressionsMixin:
                 return f"({lc} {op} {rc})", rtp
             return wrap(f"{lc} {op} {rc}", rtp), rtp
         raise ctx.err(f"unknown operator {op}", e.pos)
+
+    def _any_differs(self, e, ctx):
+        """``a0 <> b0 OR a1 <> b1 OR ...`` (edge detection compares inputs with their memories) as
+        one comparison of two tuples, when every operand is a BOOL or integer variable, member or
+        element at a constant index: all are read either way, none can fault or has an effect, and
+        for these types tuple equality is the element-wise one. None if the chain is not such."""
+        terms, node = [], e
+        while isinstance(node, A.Binary) and node.op == "OR" and len(terms) <= _MAX_OR_TERMS:
+            terms.append(node.right)
+            node = node.left
+        terms.append(node)
+        if not 4 <= len(terms) <= _MAX_OR_TERMS or not all(
+                isinstance(t, A.Binary) and t.op == "<>" and _plain_node(t.left) and _plain_node(t.right)
+                for t in terms):
+            return None
+        warned = len(self.sym.warnings)
+        lefts, rights = [], []
+        for t in reversed(terms):
+            lc, lt = self.expr(t.left, ctx)
+            rc, rt = self.expr(t.right, ctx)
+            if lt.kind != rt.kind or lt.kind not in ("bool", "int") or not (_PLAIN.match(lc) and _PLAIN.match(rc)):
+                del self.sym.warnings[warned:]            # the general form evaluates them again
+                return None
+            lefts.append(lc)
+            rights.append(rc)
+        return f"(({', '.join(lefts)},) != ({', '.join(rights)},))"
 
     def _date_binary(self, op, lc, rc, lt, rt, ctx, e):
         """IEC 61131-3 date arithmetic: TOD/DT +- TIME, and DATE/TOD/DT - the same type = TIME;

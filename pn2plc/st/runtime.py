@@ -117,8 +117,8 @@ class Runtime:
         self.scan_count = 0
         ns = base_namespace()
         ns["_rt"] = self
-        ns["_C"] = self._counter = [0]
-        ns["_L"] = self._limit = [self.step_budget]
+        ns["_steps"] = 0                      # statements run so far (the generated code counts)
+        ns["_step_limit"] = self.step_budget  # this scan's budget ends there
         ns["_charts"] = compiled.compiler.charts
         self.ns = ns
         self._guarded(lambda: exec(compiled.code, ns))
@@ -130,6 +130,7 @@ class Runtime:
         self._readers = {}
         self._writers = {}
         self._batches = {}                    # tuple of input paths -> compiled writer, or False
+        self._last_batch = ((), False)
         self._body = self.instance._body
 
     # ------------------------------------------------------------------ setup
@@ -155,7 +156,7 @@ class Runtime:
 
     @property
     def statements_executed(self) -> int:
-        return self._counter[0]
+        return self.ns["_steps"]
 
     @property
     def warnings(self):
@@ -168,7 +169,8 @@ class Runtime:
             self._write_inputs(inputs)
         if self.plant is not None and hasattr(self.plant, "read"):
             self.plant.read(self)
-        self._limit[0] = self._counter[0] + self.step_budget
+        ns = self.ns
+        ns["_step_limit"] = ns["_steps"] + self.step_budget
         try:
             self._body()
         except Exception as exc:  # noqa: BLE001 - every fault becomes a located StError
@@ -199,8 +201,6 @@ class Runtime:
         paths = list(paths)
         codes = []
         for p in paths:
-            if p not in self._readers:
-                self._readers[p] = self._compile_path(p, False)
             codes.append(self._path_lv(p).get())
         # one function for all paths: a call per path would cost more than the reads themselves
         src = f"def _r(s):\n    return ({''.join(code + ', ' for code in codes)})\n"
@@ -222,10 +222,14 @@ class Runtime:
         the assignment, so when the batch meets a bad value the mapping is simply written again
         path by path, and write() raises its own error at the first bad one."""
         keys = tuple(inputs)
-        batch = self._batches.get(keys)
-        if batch is None:
-            batch = self._compile_batch(keys) if len(self._batches) < _MAX_BATCHES else False
-            self._batches[keys] = batch
+        if keys == self._last_batch[0]:           # the usual case: the same paths every scan
+            batch = self._last_batch[1]
+        else:
+            batch = self._batches.get(keys)
+            if batch is None:
+                batch = self._compile_batch(keys) if len(self._batches) < _MAX_BATCHES else False
+                self._batches[keys] = batch
+            self._last_batch = (keys, batch)
         if batch:
             try:
                 batch(self.instance, tuple(inputs.values()))
@@ -236,18 +240,20 @@ class Runtime:
             self.write(name, value)
 
     def _compile_batch(self, paths):
-        lines = []
+        checked, plain = [], []
         for i, path in enumerate(paths):
-            if path not in self._writers:
-                self._writers[path] = self._compile_path(path, True)
-            lv = self._path_lv(path)
+            lv = self._write_lv(path)
             if lv.kind not in ("attr", "item") or "(" in lv.get():  # a call, a pointer or a checked index
                 return False
-            lines.append(f"    {lv.set(self._checked_code(lv.type, f'_v{i}'))}\n")
+            checked.append(f"    {lv.set(self._checked_code(lv.type, f'_v{i}'))}\n")
+            plain.append(f"        {lv.set(f'_v{i}')}\n" if lv.type.kind == "bool" else None)
         unpack = "".join(f"_v{i}, " for i in range(len(paths)))
-        src = f"def _wb(s, _vs):\n    ({unpack}) = _vs\n" + "".join(lines)
+        src = f"def _wb(s, _vs):\n    ({unpack}) = _vs\n"
+        if None not in plain:          # BOOL places only, the usual input image: one type test
+            src += "    if _bool_set.issuperset(map(type, _vs)):\n" + "".join(plain) + "        return\n"
+        src += "".join(checked)
         local = {}
-        exec(compile(src, "<iec-paths>", "exec"), self.ns, local)
+        exec(compile(src, "<iec-paths>", "exec"), {**self.ns, "_bool_set": frozenset((bool,))}, local)
         return local["_wb"]
 
     def _checked_code(self, t, v):
@@ -335,13 +341,17 @@ class Runtime:
             raise StError(f"bad variable path '{path}'")
         return lv
 
-    def _compile_path(self, path, write):
+    def _write_lv(self, path):
         lv = self._path_lv(path)
+        if lv.kind in ("value",):
+            raise StError(f"'{path}' cannot be written")
+        if lv.type.kind == "vla":
+            raise StError(f"'{path}' is an ARRAY[*] parameter: write its elements")
+        return lv
+
+    def _compile_path(self, path, write):
+        lv = self._write_lv(path) if write else self._path_lv(path)
         if write:
-            if lv.kind in ("value",):
-                raise StError(f"'{path}' cannot be written")
-            if lv.type.kind == "vla":
-                raise StError(f"'{path}' is an ARRAY[*] parameter: write its elements")
             t = lv.type
             src = f"def _w(s, v):\n    {lv.set(self._coerce_code(t))}\n"
             fname = "_w"

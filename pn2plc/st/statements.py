@@ -22,7 +22,7 @@ class StatementsMixin:
         if not stmts:
             self.emit(ind, "pass", ctx)
             return
-        self.emit(ind, f"_C[0] += {len(stmts)}", ctx, getattr(stmts[0], "pos", ctx.pos))
+        self.emit(ind, f"_steps += {len(stmts)}", ctx, getattr(stmts[0], "pos", ctx.pos))
         for st in stmts:
             self.gen_stmt(ind, st, ctx)
 
@@ -67,6 +67,11 @@ class StatementsMixin:
         if t.kind == "array":
             self.check_assignable(vt, t, ctx)
             self.emit(ind, lv.set(f"_copy_value({code})"), ctx)
+            if ctx.arrays is not None and lv.kind == "attr" and lv.a == "s":   # a new list in s
+                if lv.b in ctx.arrays:
+                    self.emit(ind, f"{ctx.arrays[lv.b]} = s.{lv.b}", ctx)
+                else:
+                    ctx.rebound.add(lv.b)
             return
         self.emit(ind, lv.set(self.convert(code, vt, t, ctx)), ctx)
 
@@ -170,10 +175,16 @@ class StatementsMixin:
 
     def _loop_guard(self, ind, ctx, body=None):
         if body is not None and not body:
-            self.emit(ind, "_C[0] += 1", ctx)       # an empty body still spends the budget
-        self.emit(ind, "if _C[0] > _L[0]: _loop_budget()", ctx)
+            self.emit(ind, "_steps += 1", ctx)       # an empty body still spends the budget
+        self.emit(ind, "if _steps > _step_limit: _loop_budget()", ctx)
 
     def st_For(self, ind, st, ctx):
+        counted = self._counted_loop(st, ctx)
+        if counted is not None:
+            start_line, warned = len(self.lines), len(self.sym.warnings)
+            if self._gen_counted_for(ind, st, ctx, *counted):
+                return
+            del self.lines[start_line:], self.locs[start_line:], self.sym.warnings[warned:]
         lv = self.lvalue(st.var, ctx)
         vt = lv.type
         if vt.kind != "int":
@@ -211,6 +222,150 @@ class StatementsMixin:
         loop = ctx.loops.pop()
         self.emit(ind + 1, incr, ctx)
         self._after_loop(ind, ctx, loop)
+
+    def _counted_loop(self, st, ctx):
+        """(variable place, stop, step) when a FOR loop can run as a Python ``for`` over a range:
+        constant bounds whose end plus step stays in the variable's type (so the IEC increment
+        never wraps), and a body that cannot write the variable (no calls, pointers, jumps or
+        nested loops, no assignment naming it). Then the variable holds the range's value in
+        every iteration and the end value after the last one, as the general form computes."""
+        if not isinstance(st.var, A.Name) or st.var.name in ctx.counted:
+            return None
+        lv = self.lvalue(st.var, ctx)
+        if lv.kind not in ("attr", "local") or lv.type.kind != "int" or getattr(lv, "const", None):
+            return None
+        try:
+            stop = self.fold(st.stop, ctx)
+            step = 1 if st.step is None else self.fold(st.step, ctx)
+        except NotConstant:
+            return None
+        if not isinstance(stop, int) or not isinstance(step, int) or step == 0 \
+                or not lv.type.lo <= stop + step <= lv.type.hi:
+            return None
+        if not _cannot_write(st.body, st.var.name):
+            return None
+        return lv, stop, step
+
+    def _gen_counted_for(self, ind, st, ctx, lv, stop, step):
+        """The counted form (see _counted_loop); False if the body's code turns out to call
+        generated code (a property accessor) or to go through a pointer after all.
+
+        A body of plain assignments spends the same budget in every iteration: when the whole
+        loop fits in what is left, it runs without counting and checking per iteration, and
+        the variable is stored once at the end (or where a statement faults)."""
+        vt = lv.type
+        start, st_t = self.expr(st.start, ctx)
+        self.flush(ind, ctx)
+        try:
+            first = self.fold(st.start, ctx)
+        except NotConstant:
+            first = None
+        first = vt.wrap(first) if isinstance(first, int) else None
+        span = None if first is None else ((first, stop) if step > 0 else (stop, first))
+        k0, k, n = ctx.temp("k"), ctx.temp("k"), ctx.temp("n")
+        loop_range = f"range({k0}, {stop + (1 if step > 0 else -1)}, {step})"
+        self.emit(ind, lv.set(self.convert(start, st_t, vt, ctx)), ctx)
+        self.emit(ind, f"{k0} = {lv.get()}", ctx)
+        self.emit(ind, f"{n} = len({loop_range})", ctx)
+        straight = bool(st.body) and all(isinstance(x, A.Assign) and x.op == ":=" for x in st.body)
+        inner = ind
+        if straight:
+            per = len(st.body)
+            self.emit(ind, f"if _steps + ({n} - 1) * {per} <= _step_limit:", ctx)
+            fill = self._fill_idiom(st, ctx, span, step)
+            if fill is not None:              # FOR i := a TO b DO x[i] := constant: a slice
+                place, lo, value = fill
+                first_item = f"{k0} - {lo}" if step > 0 else f"{k0} - {lo} - {n} + 1"
+                self.emit(ind + 1, f"if {n}:", ctx)
+                self.emit(ind + 2, f"{place}[{first_item}:{first_item} + {n}] = [{value}] * {n}", ctx)
+                self.emit(ind + 2, lv.set(f"{k0} + {n} * {step}"), ctx)
+                self.emit(ind + 2, f"_steps += {n}", ctx)
+                self.emit(ind, "else:", ctx)
+                return self._gen_general_counted(ind + 1, st, ctx, lv, k, n, loop_range, vt, span, step, True)
+            self.emit(ind + 1, "try:", ctx)
+            self.emit(ind + 2, f"for {k} in {loop_range}:", ctx)
+            if not self._gen_counted_body(ind + 3, st, ctx, k, vt, span, None):
+                return False
+            self.emit(ind + 1, "except BaseException:", ctx)
+            self.emit(ind + 2, lv.set(k), ctx)
+            self.emit(ind + 2, f"_steps += (({k} - {k0}) // {step} + 1) * {per}", ctx)
+            self.emit(ind + 2, "raise", ctx)
+            self.emit(ind + 1, f"_steps += {n} * {per}", ctx)
+            self.emit(ind + 1, f"if {n}:", ctx)
+            self.emit(ind + 2, lv.set(f"{k} + {step}"), ctx)
+            self.emit(ind, "else:", ctx)
+            inner = ind + 1
+        return self._gen_general_counted(inner, st, ctx, lv, k, n, loop_range, vt, span, step, straight)
+
+    def _gen_general_counted(self, ind, st, ctx, lv, k, n, loop_range, vt, span, step, again):
+        self.emit(ind, f"for {k} in {loop_range}:", ctx)
+        warned = len(self.sym.warnings)
+        loop = self._gen_counted_body(ind + 1, st, ctx, k, vt, span, lv)
+        if not loop:
+            return False
+        if again:
+            del self.sym.warnings[warned:]    # the same body a second time: warned once already
+        self.emit(ind, "else:", ctx)
+        self.emit(ind + 1, f"if {n}:", ctx)
+        self.emit(ind + 2, lv.set(f"{k} + {step}"), ctx)
+        self._after_loop(ind, ctx, loop)
+        return True
+
+    def _fill_idiom(self, st, ctx, span, step):
+        """(list code, its lower bound, value code) when the body is one assignment of a constant
+        scalar to the element of a one-dimensional array at the loop variable, inside its bounds."""
+        if span is None or abs(step) != 1 or len(st.body) != 1:
+            return None
+        a = st.body[0]
+        target = a.target
+        if not (isinstance(target, A.Index) and len(target.indexes) == 1 and isinstance(target.indexes[0], A.Name)
+                and target.indexes[0].name == st.var.name and isinstance(target.obj, (A.Name, A.Member))):
+            return None
+        place = self.lvalue(target.obj, ctx)
+        t = place.type
+        if place.kind not in ("attr", "local") or t.kind != "array" or len(t.dims) != 1 \
+                or t.elem.kind not in ("bool", "int", "real", "enum") or getattr(place, "const", None) \
+                or self._constant_root(target, ctx):
+            return None
+        lo, hi = t.dims[0]
+        if not (lo <= span[0] and span[1] <= hi):
+            return None
+        try:
+            self.fold(a.value, ctx)
+        except NotConstant:
+            return None
+        code, vt = self.expr(a.value, ctx)
+        if ctx.pre:
+            ctx.pre = []
+            return None
+        value = self.convert(code, vt, t.elem, ctx)
+        code = place.get()
+        if ctx.arrays is not None and place.kind == "attr" and place.a == "s" and place.b not in ctx.rebound:
+            code = ctx.arrays.setdefault(place.b, f"_a_{place.b}")
+        return code, lo, value
+
+    def _gen_counted_body(self, ind, st, ctx, k, vt, span, lv):
+        """One iteration of a counted loop; with ``lv``, the general one that stores the variable
+        and spends the budget itself. The loop record, or None if the code calls out."""
+        body_start = len(self.lines)
+        if lv is not None:
+            self.emit(ind, lv.set(k), ctx)
+            self._loop_guard(ind, ctx, st.body)
+        ctx.counted[st.var.name] = (k, vt, span)
+        ctx.loops.append(("counted", None, []))
+        try:
+            if lv is None:                    # counted outside the loop
+                for x in st.body:
+                    self.gen_stmt(ind, x, ctx)
+            else:
+                self.gen_block(ind, st.body, ctx)
+        finally:
+            del ctx.counted[st.var.name]
+        loop = ctx.loops.pop()
+        body = "\n".join(self.lines[body_start:])
+        if any(call in body for call in (".pget_", ".pset_", ".get()", ".set(", "._body(")):
+            return None
+        return loop
 
     def st_While(self, ind, st, ctx):
         code, t = self.expr(st.cond, ctx)
@@ -328,8 +483,8 @@ class StatementsMixin:
         if target is None:
             raise ctx.err(f"unknown label '{st.label}' (a JMP goes to a label of its own statement list "
                           "or of one around it)")
-        self.emit(ind, "_C[0] += 1", ctx)              # a backward JMP loops: it spends the budget
-        self.emit(ind, "if _C[0] > _L[0]: _loop_budget()", ctx)
+        self.emit(ind, "_steps += 1", ctx)              # a backward JMP loops: it spends the budget
+        self.emit(ind, "if _steps > _step_limit: _loop_budget()", ctx)
         k = target.labels[st.label]
         if ctx.loops[-1][1] is target:
             self.emit(ind, f"{target.var} = {k}", ctx)
@@ -376,6 +531,33 @@ class StatementsMixin:
                 self.emit(1, f"def q_{i}(s, v):", actx)
                 self.flush(2, actx)
                 self.emit(2, f"{code}._body()", actx)
+
+
+def _cannot_write(stmts, name) -> bool:
+    """True when nothing in ``stmts`` can change the variable ``name``: no call (ADR, FB, method,
+    function), no pointer dereference, no jump or loop, and no assignment whose target names it."""
+    stack = list(stmts)
+    while stack:
+        node = stack.pop()
+        if isinstance(node, (A.Call, A.CallStmt, A.Deref, A.Label, A.Jmp, A.For, A.While, A.Repeat)):
+            return False
+        if isinstance(node, A.Assign):
+            if node.op == "REF=":
+                return False
+            target = node.target
+            while isinstance(target, (A.Member, A.Index)):
+                if isinstance(target, A.Member) and target.name == name:
+                    return False
+                target = target.obj
+            if not isinstance(target, A.Name) or target.name == name:
+                return False
+        if isinstance(node, list):
+            stack.extend(node)
+        elif isinstance(node, tuple):
+            stack.extend(node)
+        elif hasattr(node, "__dataclass_fields__"):
+            stack.extend(getattr(node, f) for f in node.__dataclass_fields__)
+    return True
 
 
 _PENDING = -1000     # a region variable <= this: a JMP to segment (-1000 - value) is leaving inner loops

@@ -3,7 +3,8 @@
 Every resource type is a machine with a service part (idle, busy, working,
 with a timed or immediate start of its work) and, for some types, a second
 part that the work warms up and an internal event cools down again (two
-concurrent parts, as the thesis' arms have). Every task acquires a random
+concurrent parts, as the thesis' arms have; the cooling may test that the
+machine is idle). Every task acquires a random
 selection of resource types (a random number of instances of each), runs a
 service on some of them, releases them in a random order and starts again.
 The text is cell.yaml, so a generated cell goes through the same reader.
@@ -16,8 +17,10 @@ import random
 
 def random_cell_yaml(tasks: int, resource_types: int, instances: int, *, seed: int = 0,
                      max_acquired: int = 3, max_count: int = 2, task_instances: int = 1,
-                     two_parts: float = 0.5, timed: float = 0.3) -> str:
+                     two_parts: float = 0.5, timed: float = 0.3, tests: float = 0.5,
+                     disjunctions: float = 0.3) -> str:
     rng = random.Random(seed)
+    variants = random.Random(f"{seed}-variants")  # its own stream: the same seed keeps the same cell layout
     lines = [f"name: random_k{tasks}_m{resource_types}_v{instances}_s{seed}", "resources:"]
     for j in range(resource_types):
         name = f"R{j}"
@@ -32,8 +35,9 @@ def random_cell_yaml(tasks: int, resource_types: int, instances: int, *, seed: i
                   f"      - {{from: busy, when: run{start}, to: working}}",
                   "      - {from: working, when: done, to: busy}",
                   "      - {from: busy, when: rel, to: idle}"]
-        if parted:
-            lines += ["      - {from: cold, when: run, to: warm}", "      - {from: warm, when: cool, to: cold}"]
+        if parted:  # the second part cools down only once the machine is idle again (a state test)
+            cool = f"cool and R{j}.idle" if variants.random() < tests else "cool"
+            lines += ["      - {from: cold, when: run, to: warm}", f"      - {{from: warm, when: {cool}, to: cold}}"]
     lines.append("tasks:")
     for i in range(tasks):
         chosen = rng.sample(range(resource_types), rng.randint(1, min(max_acquired, resource_types)))
@@ -57,7 +61,8 @@ def random_cell_yaml(tasks: int, resource_types: int, instances: int, *, seed: i
         for j in rng.sample(chosen, len(chosen)):
             go(f"rel_{j}", "request")
             links.append(f"      - {{event: rel_{j}, resource: R{j}, count: {counts[j]}, role: release, as: rel}}")
-        rows.append(f"      - {{from: {phases[-1]}, when: again, to: ready}}")
+        again = "again or reset" if variants.random() < disjunctions else "again"  # two ways back
+        rows.append(f"      - {{from: {phases[-1]}, when: {again}, to: ready}}")
         lines += [f"  - name: T{i}", f"    phases: [{', '.join(phases)}]", "    initial: ready",
                   f"    requests: [{', '.join(requests)}]", f"    completions: [{', '.join(completions)}]",
                   "    transitions:", *rows, "    links:", *links]

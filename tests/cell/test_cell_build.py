@@ -131,6 +131,7 @@ def test_prune_dead_keeps_the_behaviour(tmp_path):
     built = build_cell(read_cell_yaml(EXAMPLES / "assembling_cell.yaml"))
     pruned, reason = prune_dead(built, max_states=100_000)
     assert reason is None and len(pruned.net.transitions) < len(built.net.transitions)
+    assert (len(built.net.transitions), len(pruned.net.transitions)) == (154, 96)  # as the README says
 
     def graph(net):
         r = explore(net)

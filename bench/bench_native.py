@@ -72,7 +72,7 @@ def main(argv=None) -> int:
     ap.add_argument("--scans", type=int, default=20_000, help="embedded scans per program (native: x100)")
     ap.add_argument("--skip-large", action="store_true", help="leave out the 1,000-transition net")
     ap.add_argument("--exhaustive-cases", type=int, default=300_000,
-                    help="case limit of each exhaustive run on the silo net")
+                    help="limit of each exhaustive run on the silo net (states x input combinations)")
     args = ap.parse_args(argv)
     tools = locate(None, None, need_beremiz=True)
     status = 0
@@ -94,7 +94,8 @@ def main(argv=None) -> int:
                   + ("" if agree else "  FINAL MARKINGS DIFFER"))
         net = programs[0][1]
         options = Options(target=TARGET, style="flat")
-        print(f"exhaustive on the supervised silo net (at most {args.exhaustive_cases:,} cases each):")
+        print(f"exhaustive on the supervised silo net (until {args.exhaustive_cases:,} state x input "
+              f"combination pairs, 3 scans each):")
         for label, factory in (("embedded", lambda: EmittedEngine(net, options)),
                                ("native", lambda: NativeEngine(net, options, tools))):
             result = verify_exhaustive(net, options, max_cases=args.exhaustive_cases, engine_factory=factory)

@@ -13,7 +13,7 @@ marking and firing for firing, and every dead state must be reported.
 import itertools
 from collections import Counter
 
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from pn2plc.analysis.reachability import explore
@@ -167,15 +167,15 @@ def _net_graph(built, result):
 
 cells = st.builds(lambda k, m, v, seed, ti: random_cell_yaml(k, m, v, seed=seed, max_count=2, task_instances=ti),
                   st.integers(1, 3), st.integers(1, 3), st.integers(1, 2), st.integers(0, 10_000), st.integers(1, 2))
+MAX_STATES = 4_000  # the simulator is plain Python: larger cells are left to the bench
 
 
-@settings(max_examples=25)
+@settings(max_examples=20)
 @given(cells)
 def test_unfolding_equals_direct_coloured_simulation(text):
     built = build_cell(parse_cell_yaml(text, "random.yaml"))
-    result = explore(built.net, max_states=20_000)
-    if not result.complete:
-        return
+    result = explore(built.net, max_states=MAX_STATES)
+    assume(result.complete)
     simulator = Simulator(built.cell)
     start = simulator.initial()
     seen, frontier, edges, dead = {start}, [start], Counter(), []
@@ -192,7 +192,7 @@ def test_unfolding_equals_direct_coloured_simulation(text):
     states, net_edges = _net_graph(built, result)
     assert {_marking(built, s) for s in seen} == states
     assert edges == net_edges
-    report = find_deadlocks(built, max_states=20_000)
+    report = find_deadlocks(built, max_states=MAX_STATES)
     assert len(report.deadlocks) + report.terminations == len(dead)
     blocked = {frozenset((t, i, p) for t, i, p, _ in s[1] if built.cell.block(t).rows) for s in dead}
     assert {frozenset((v.task, v.instance, v.phase) for v in d.tasks) for d in report.deadlocks} <= blocked

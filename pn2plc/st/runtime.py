@@ -232,7 +232,7 @@ class Runtime:
             self._last_batch = (keys, batch)
         if batch:
             try:
-                batch(self.instance, tuple(inputs.values()))
+                batch(self.instance, inputs.values())
                 return
             except Exception:  # noqa: BLE001 - replayed below, where write() says what was wrong
                 pass

@@ -145,7 +145,7 @@ def measure(name, src, program, seconds, inputs_fn=None):
 
 
 # --------------------------------------------------------------------------- emitted programs
-EMITTED_NETS = ("silos", "cell-21", "cell-999")
+DISTINCT_ROWS = 64
 
 
 def emitted_nets():
@@ -159,10 +159,12 @@ def emitted_nets():
             "cell-21": (service_cell(7), 0.05), "cell-999": (service_cell(333), 0.01)}
 
 
-def measure_emitted(net, density, style, target, scans, seed=1):
+def measure_emitted(net, density, style, target, scans, seed=1, distinct=DISTINCT_ROWS):
     """(load ms, scans/s), both CPU time: load is building the runtime from the generated files
     (parse, check, compile to Python); a scan is writing that scan's inputs (program inputs as the
-    mapping handed to scan(), FB outputs the net reads by write()) and running the program."""
+    mapping handed to scan(), FB outputs the net reads by write()) and running the program. The
+    inputs cycle through ``distinct`` random rows, as a PLC's input image is one buffer: thousands
+    of distinct rows of a large net would measure the machine's cache as much as the runtime."""
     from pn2plc.codegen import generate
     from pn2plc.equivalence import EmittedEngine, Options
 
@@ -174,10 +176,11 @@ def measure_emitted(net, density, style, target, scans, seed=1):
     rt = engine.runtime
     rnd = random.Random(seed)
     names = list(net.input_names)
-    rows = [{n: rnd.random() < density for n in names} for _ in range(scans)]
+    rows = [{n: rnd.random() < density for n in names} for _ in range(min(scans, distinct))]
     fb_signals = list(engine._fb_signals.items())
     steps = [([(path, row[original]) for original, path in fb_signals],
               {name: row[original] for original, name in engine._inputs.items()}) for row in rows]
+    steps = (steps * (scans // len(steps) + 1))[:scans]
     start = time.process_time()
     for writes, inputs in steps:
         for path, value in writes:

@@ -202,7 +202,8 @@ class HybridResource:
         return names
 
     # ------------------------------------------------------------------ the run
-    def run(self, requests, until: float) -> Run:
+    def run(self, requests, until: float, x0=None) -> Run:
+        """Run from the initial states until ``until`` seconds; ``x0`` replaces the continuous initial state."""
         requests = sorted(requests, key=lambda r: r.time)
         for request in requests:
             if request.event not in self.resource.requests:
@@ -215,7 +216,10 @@ class HybridResource:
                                   f"which is neither its data nor the data of an action")
             if not 0 <= request.time <= until:
                 raise Pn2plcError(f"request '{request.event}' at {request.time} s is outside the run [0, {until}]")
-        initial = self.resource.continuous.initial
+        initial = self.resource.continuous.initial if x0 is None else x0
+        if len(initial) != len(self.variables):
+            raise Pn2plcError(f"'{self.resource.name}' has {len(self.variables)} continuous variables, "
+                              f"not {len(initial)}")
         x = np.array([self.value(str(v), (), {}) for v in initial], dtype=float)
         states = list(self.resource.initial)
         data: dict = {}

@@ -11,14 +11,21 @@ its ``TO_2``, as WH_DIVERTER expects.
 
 from __future__ import annotations
 
+import re
+from collections import Counter
 from dataclasses import dataclass
 
+from pn2plc.codegen.names import KEYWORDS
 from pn2plc.io.yamldoc import Document, load_yaml_file
 
 FB_TYPES = {"input": "WH_INPUT", "conveyor": "WH_CONVEYOR", "storage": "WH_STORAGE",
             "diverter": "WH_DIVERTER", "elevator": "WH_ELEVATOR"}
 MAX_NEIGHBOURS = 6  # FROM_1..FROM_6, TO_1..TO_6 of WH_NODE
 MAX_NODES = 24  # a path holds at most 24 nodes (WH_NODE's message PATH)
+# A node name becomes an FB instance and part of place and transition names
+# (at_X, mv_X_Y): letters and digits only, so '_' always separates two names.
+NODE_NAME = re.compile(r"[A-Za-z][A-Za-z0-9]*")
+RESERVED = ("MAP",)  # the location map instance of the coordination net
 
 
 @dataclass(frozen=True)
@@ -101,6 +108,12 @@ def build_layout(doc: Document) -> Layout:
         raise doc.error(f"at most {MAX_NODES} nodes (a path message holds {MAX_NODES} nodes)", ("nodes",))
     nodes = [_node(doc, n, spec, i) for i, (n, spec) in enumerate(raw_nodes.items(), 1)]
     names = {n.name for n in nodes}
+    inputs = [n for n in nodes if n.type == "input"]
+    if len(inputs) != 1:
+        where = ("nodes",) if not inputs else ("nodes", inputs[1].name)
+        raise doc.error(f"a layout has exactly one input node, found {len(inputs)}"
+                        + (f" ({', '.join(n.name for n in inputs)})" if inputs else ""), where,
+                        key=bool(inputs), element=f"node '{inputs[1].name}'" if inputs else None)
     arcs = []
     for section, both in (("links", True), ("one_way", False)):
         for i, link in enumerate(d.get(section) or ()):
@@ -124,15 +137,40 @@ def build_layout(doc: Document) -> Layout:
         if n.type == "diverter" and (n.name, n.divert_to) not in arcs:
             raise doc.error(f"divert_to: '{n.divert_to}' is not a downstream neighbour",
                             ("nodes", n.name, "divert_to"), element=element)
+    _check_generated_names(doc, layout)
     scenarios = {}
     for sname, raw in (d.get("scenarios") or {}).items():
         scenarios[sname] = _scenario(doc, layout, sname, raw)
     return Layout(name, pitch, tuple(nodes), tuple(arcs), scenarios)
 
 
+def _check_generated_names(doc, layout) -> None:
+    """Refuse a layout whose coordination net would name two places, transitions or instances alike
+    (IEC identifiers ignore case)."""
+    from pn2plc.sim.warehouse_net import coordination_net  # the net is built from a checked layout
+
+    net = coordination_net(layout)
+    for kind, names in (("place", [p["name"] for p in net["places"]]),
+                        ("transition", [t["name"] for t in net["transitions"]]),
+                        ("instance", list(net["instances"]))):
+        twice = [n for n, count in Counter(n.upper() for n in names).items() if count > 1]
+        if twice:
+            clash = sorted(n for n in names if n.upper() == twice[0])
+            node = next((nd.name for nd in reversed(layout.nodes)
+                         if any(nd.name.upper() in c.upper().split("_") for c in clash)), None)
+            raise doc.error(f"the net would name two {kind}s {' and '.join(clash)}",
+                            ("nodes", node) if node else ("nodes",), key=node is not None,
+                            element=f"node '{node}'" if node else None)
+
+
 def _node(doc, name, spec, number) -> Node:
     element = f"node '{name}'"
     where = ("nodes", name)
+    if not isinstance(name, str) or not NODE_NAME.fullmatch(name):
+        raise doc.error("a node name is a letter followed by letters and digits", where, key=True, element=element)
+    if name.upper() in KEYWORDS or name.upper() in RESERVED:
+        raise doc.error("a node name cannot be an IEC keyword or standard name, nor MAP", where, key=True,
+                        element=element)
     if not isinstance(spec, dict):
         raise doc.error("a node is {type, zone, level, length}", where, element=element)
     allowed = ("type", "zone", "level", "length", "divert_at", "divert_to")

@@ -95,6 +95,18 @@ def test_simulate_command_prints_the_warehouse_summary(tmp_path, capsys):
      "<input>:6:20: scenario 's': 'A1' is not a storage location"),
     ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\nscenarios:\n  s: {out_of_order: 3}\n",
      "<input>:6:21: scenario 's': out_of_order is a list of node names"),
+    ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\n  A_B: {type: storage, level: 1, length: 10}\n",
+     "<input>:5:3: node 'A_B': a node name is a letter followed by letters and digits"),
+    ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\n  2B: {type: storage, level: 1, length: 10}\n",
+     "<input>:5:3: node '2B': a node name is a letter followed by letters and digits"),
+    ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\n  Map: {type: storage, level: 1, length: 10}\n",
+     "<input>:5:3: node 'Map': a node name cannot be an IEC keyword or standard name, nor MAP"),
+    ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\n  a1: {type: storage, level: 1, length: 10}\n",
+     "<input>:5:3: node 'a1': the net would name two places joining_A1 and joining_a1"),
+    ("name: x\npitch: 1\nnodes:\n  A1: {type: storage, level: 1, length: 10}\n",
+     "<input>:4:3: a layout has exactly one input node, found 0"),
+    ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\n  A2: {type: input, level: 1, length: 10}\n",
+     "<input>:5:3: node 'A2': a layout has exactly one input node, found 2 (A1, A2)"),
 ])
 def test_bad_layouts_are_refused_with_their_place(text, where):
     with pytest.raises(Pn2plcError) as info:
@@ -109,3 +121,27 @@ def test_an_unknown_scenario_is_refused_before_the_run(capsys):
     assert code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err == [f"pn2plc: {PLANT}: unknown scenario 'stuck_full' for the warehouse plant; known: thesis, nominal"]
+
+
+def test_build_net_refuses_a_bad_layout_with_exit_2_and_writes_nothing(tmp_path, capsys):
+    import runpy
+
+    build_net = runpy.run_path(str(EXAMPLE / "build_net.py"))["main"]
+    layout = tmp_path / "layout.yaml"
+    layout.write_text("name: x\npitch: 1\nnodes:\n  B1: {type: conveyor, level: 1, length: 10}\n", encoding="utf-8")
+    net = tmp_path / "net.yaml"
+    assert build_net(layout, net) == 2
+    assert capsys.readouterr().err == f"build_net: {layout}:4:3: a layout has exactly one input node, found 0\n"
+    assert not net.exists()
+    layout.write_text("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\n", encoding="utf-8")
+    assert build_net(layout, net) == 0 and net.read_text(encoding="utf-8").startswith("# Generated from layout.yaml")
+
+
+def test_node_names_that_would_run_together_in_place_names_are_refused():
+    # A, A_B, B_C, C: links A_B -> C and A -> B_C would both be place mv_A_B_C
+    text = ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\n"
+            "  A: {type: conveyor, level: 1, length: 10}\n  A_B: {type: conveyor, level: 1, length: 10}\n"
+            "  B_C: {type: conveyor, level: 1, length: 10}\n  C: {type: storage, level: 1, length: 10}\n"
+            "one_way:\n  - [A_B, C]\n  - [A, B_C]\n")
+    with pytest.raises(Pn2plcError, match=r"^<input>:6:3: node 'A_B'"):
+        build_layout(load_yaml_text(text))

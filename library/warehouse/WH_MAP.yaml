@@ -9,7 +9,8 @@
 # taken out of a mailbox, DROPPED those taken by a node that had nothing to do
 # with them (out of order, or a storage request to a node that is no storage
 # location), LOST those that found no mailbox (an unknown node, or a full
-# mailbox). The network is QUIET when nothing is in flight: every answer that
+# mailbox) and the answers a node could not extend (their path already holds
+# 24 nodes). The network is QUIET when nothing is in flight: every answer that
 # will ever reach the input point has reached it.
 name: WH_MAP
 comment: Location map of the warehouse nodes - directory, message medium and scan of the nodes.
@@ -19,18 +20,21 @@ outputs:
   - {name: SENT, type: DINT, comment: messages put into a mailbox since start}
   - {name: IN_FLIGHT, type: DINT, comment: messages in mailboxes}
   - {name: DROPPED, type: DINT, comment: messages taken by a node that discarded them}
-  - {name: LOST, type: DINT, comment: messages that found no mailbox (unknown node or full mailbox)}
+  - {name: LOST, type: DINT, comment: "messages that found no mailbox (unknown node, full mailbox) or a full path"}
 locals:
   - {name: NODES, type: "ARRAY[1..64] OF POINTER TO WH_NODE", comment: node number -> its FB}
   - {name: I, type: INT}
 methods:
   - name: Join
     return: BOOL
-    comment: Register NODE under number ID (1..64); FALSE when the number is out of range or taken by another node.
+    comment: Register NODE under number ID (1..64); FALSE when the number is out of range or taken by another node (a node may join again).
     inputs: [{name: ID, type: INT}, {name: NODE, type: POINTER TO WH_NODE}]
     body: |
       Join := FALSE;
       IF ID < 1 OR ID > 64 THEN
+        RETURN;
+      END_IF;
+      IF NODES[ID] <> 0 AND NODES[ID] <> NODE THEN
         RETURN;
       END_IF;
       IF NODES[ID] = 0 THEN
@@ -90,6 +94,9 @@ methods:
   - name: NoteDropped
     comment: A node discarded the message it took.
     body: DROPPED := DROPPED + 1;
+  - name: NoteLost
+    comment: A node could not pass on an answer that should go on (its path is full).
+    body: LOST := LOST + 1;
 properties:
   - name: QUIET
     type: BOOL

@@ -155,8 +155,12 @@ methods:
     comment: A path answer passes through - add this node and send it on upstream (never to a node already on the path).
     locals: [{name: K, type: INT}]
     body: |
-      IF THIS^.OnPathAlready(ID) OR MSG_HOPS >= 24 THEN
+      IF THIS^.OnPathAlready(ID) THEN
         LOCMAP^.NoteDropped();
+        RETURN;
+      END_IF;
+      IF MSG_HOPS >= 24 THEN
+        LOCMAP^.NoteLost(); (* a path of more than 24 nodes cannot be carried: the search is incomplete *)
         RETURN;
       END_IF;
       MSG_HOPS := MSG_HOPS + 1;

@@ -5,15 +5,21 @@ from tests.warehouse import bench
 from pn2plc.sim.warehouse_layout import FB_TYPES, Layout, Node
 
 
-def chain(n: int) -> Layout:
-    """N1 (input point) -> N2 -> ... -> Nn (storage), one-way links, built directly (no 24-node layout limit)."""
-    nodes = tuple(Node(f"N{i}", i, "input" if i == 1 else "storage" if i == n else "conveyor", "Z", 1, 10)
+def chain(n: int, rising: bool = False) -> Layout:
+    """N1 (input point) -> N2 -> ... -> Nn (storage), one-way links, built directly (no 24-node layout limit).
+
+    Node Ni has number i, or n + 1 - i when ``rising``: then every answer goes to a node the map
+    cycles later in the same scan, and only the mailbox's time stamp keeps it from moving on at once."""
+    nodes = tuple(Node(f"N{i}", n + 1 - i if rising else i,
+                       "input" if i == 1 else "storage" if i == n else "conveyor", "Z", 1, 10)
                   for i in range(1, n + 1))
+    if rising:
+        nodes = tuple(reversed(nodes))
     return Layout("chain", 1, nodes, tuple((f"N{i}", f"N{i + 1}") for i in range(1, n)), {})
 
 
-def search_chain(n: int) -> tuple:
-    layout = chain(n)
+def search_chain(n: int, rising: bool = False) -> tuple:
+    layout = chain(n, rising)
     rt = bench.runtime({nd.name: FB_TYPES[nd.type] for nd in layout.nodes})
     bench.configure(rt, layout, {nd.name: nd.name for nd in layout.nodes}, candidates=[f"N{n}"])
     return rt, bench.search(rt, "N1")
@@ -54,7 +60,7 @@ def test_a_24_node_chain_is_searched_completely():
 
 def test_a_message_moves_one_hop_per_scan():
     # the request reaches N8 in the search's first scan, the answer then takes one scan per node back to N1
-    for n in (2, 5, 8):
-        _rt, found = search_chain(n)
-        assert found["complete"] and found["messages"] == n
+    for n, rising in ((2, False), (5, True), (8, False), (8, True)):
+        _rt, found = search_chain(n, rising)
+        assert found["complete"] and found["messages"] == n and len(found["paths"]) == 1
         assert found["scans"] == n + 1

@@ -51,6 +51,7 @@ def test_thesis_layout_message_count_and_scans_within_the_bound():
     assert exact <= oracle.message_bound(len(layout.nodes), len(scenario["candidates"]))
     # every scan in which messages are in flight takes at least one out of a mailbox
     assert found["scans"] <= exact + 2
+    assert found["scans"] == 32  # one hop per scan, with the mailbox queues of this layout
 
 
 def test_out_of_order_nodes_drop_requests_and_paths():

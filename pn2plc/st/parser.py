@@ -483,6 +483,9 @@ class Parser:
         tspec = self.parse_type_spec()
         init = None
         if self.at("(") and isinstance(tspec, A.TypeRef):
+            if not self._looks_like_struct_init():
+                raise self.error("FB_init arguments (an instance declared as fb : FB(value)) are not "
+                                 "supported here: set the instance's inputs by name, fb : FB(a := value)")
             init = self.parse_struct_init()       # fb : FB(a := 1)
         if self.accept(":="):
             init = self.parse_initializer()

@@ -8,8 +8,10 @@ pieces are joined into the ST text the parser reads, with those keywords added,
 and every piece is placed at its own line and column of the XML file, so that a
 parse or type error points into the file the engineer edits.
 
-Graphical bodies (SFC, FBD, LD, CFC) are refused with their location: only ST
-is read.
+Only ST bodies are read. FBD, LD, CFC and IL bodies are kept as bodies that are
+not executed (``st check`` reports such a POU as not executable, as for PLCopen
+projects); an SFC body is refused with its location (TwinCAT writes its charts
+in its own XML, which is not read).
 """
 
 from __future__ import annotations
@@ -47,10 +49,23 @@ def load_twincat_bytes(data: bytes, name: str, keep_going: bool = False) -> A.Pr
     if root.tag != "TcPlcObject":
         raise StError(f"not a TwinCAT PLC object (root element <{root.tag}>, expected <TcPlcObject>)",
                       file=name, line=root.sourceline)
-    text = _Text(name, data.decode("utf-8-sig", errors="replace").splitlines())
     objects = [child for child in root if isinstance(child.tag, str)]
     if not objects:
         raise StError("the TcPlcObject holds no POU, DUT, interface or GVL", file=name, line=root.sourceline)
+    text = _Text(name, data.decode("utf-8-sig", errors="replace").splitlines())
+    try:
+        project = _parse(objects, text)
+    except StError as e:
+        if not keep_going:
+            raise
+        project = A.Project()  # the checker reports the object as an error and goes on
+        e.pou = e.pou or (objects[0].get("Name") or "?").upper()
+        project.errors.append(e)
+    project.files.append(name)
+    return project
+
+
+def _parse(objects, text: "_Text") -> A.Project:
     gvl_names = []
     for element in objects:
         if element.tag == "POU":
@@ -64,19 +79,19 @@ def load_twincat_bytes(data: bytes, name: str, keep_going: bool = False) -> A.Pr
             gvl_names.append(element.get("Name"))
         else:
             raise StError(f"unknown TwinCAT object <{element.tag}> (expected POU, DUT, Itf or GVL)",
-                          file=name, line=element.sourceline)
-    try:
-        project = parse_text(text.source(), file=name)
-    except StError as e:
-        if not keep_going:
-            raise
-        project = A.Project()  # the checker reports the object as an error and goes on
-        e.pou = e.pou or (objects[0].get("Name") or "?").upper()
-        project.errors.append(e)
-    project.files.append(name)
+                          file=text.file, line=element.sourceline)
+    project = parse_text(text.source(), file=text.file)
     for gv, gvl in zip((g for g in project.globals if g.name is None), gvl_names):
         if gvl:
             gv.name = gvl.upper()
+    for (pou, member), language in text.graphical.items():  # as the PLCopen reader has them
+        owner = project.pous[pou]
+        if member is None:
+            owner.body = A.Body(language)
+        else:
+            for body_owner in (*owner.methods, *owner.actions):
+                if body_owner.name == member:
+                    body_owner.body = A.Body(language)
     return project
 
 
@@ -87,6 +102,7 @@ class _Text:
         self.file = file
         self.raw_lines = raw_lines  # the XML file's own lines, to find where a CDATA starts
         self.lines = [""]  # lines[i] is line i + 1 of the file
+        self.graphical: dict = {}  # (POU, method or action or None) -> language of a body not read
 
     def piece(self, cdata: "_Cdata | None") -> None:
         if cdata is None or not cdata.text.strip():
@@ -133,7 +149,7 @@ def _declaration(element, text: _Text) -> "_Cdata | None":
     return _cdata(element.find("Declaration"), text)
 
 
-def _body(element, text: _Text, where: str) -> None:
+def _body(element, text: _Text, pou: str, member: str | None = None) -> None:
     implementation = element.find("Implementation")
     if implementation is None:
         return
@@ -141,10 +157,15 @@ def _body(element, text: _Text, where: str) -> None:
         body = implementation.find(language)
         if body is None:
             continue
-        if language != "ST":
-            raise StError(f"{where}: a {language} body; only ST bodies of TwinCAT objects are read",
+        if language == "ST":
+            text.piece(_cdata(body, text))
+        elif language == "SFC" or element.tag in ("Get", "Set"):
+            where = f"{pou}.{member}" if member else pou
+            raise StError(f"{where}: a {language} body; only ST is read here (TwinCAT's SFC charts and "
+                          f"graphical property accessors are not: export the project as PLCopen XML)",
                           file=text.file, line=body.sourceline, pou=where)
-        text.piece(_cdata(body, text))
+        else:  # FBD, LD, CFC, IL: kept as a body that is not executed, as in PLCopen projects
+            text.graphical[(pou.upper(), member.upper() if member else None)] = language
         return
 
 
@@ -168,7 +189,7 @@ def _members(element, text: _Text, owner: str, interface: bool = False) -> None:
         if member.tag == "Method":
             text.piece(_declaration(member, text))
             if not interface:
-                _body(member, text, f"{owner}.{member.get('Name')}")
+                _body(member, text, owner, member.get("Name"))
             text.keyword("END_METHOD")
         elif member.tag == "Property":
             text.piece(_declaration(member, text))
@@ -178,12 +199,12 @@ def _members(element, text: _Text, owner: str, interface: bool = False) -> None:
                     text.keyword(word)
                     text.piece(_declaration(accessor, text))
                     if not interface:
-                        _body(accessor, text, f"{owner}.{member.get('Name')}")
+                        _body(accessor, text, owner, member.get("Name"))
                     text.keyword("END_" + word)
             text.keyword("END_PROPERTY")
         elif member.tag == "Action" and not interface:
             text.keyword(f"ACTION {member.get('Name')}:")
-            _body(member, text, f"{owner}.{member.get('Name')}")
+            _body(member, text, owner, member.get("Name"))
             text.keyword("END_ACTION")
 
 

@@ -18,7 +18,7 @@ from pn2plc.st.check import check_files
 FIXTURES = Path(__file__).resolve().parents[1] / "data" / "twincat"
 OBJECTS = sorted(p.name for p in FIXTURES.iterdir() if p.suffix.lower().startswith(".tc"))
 # file -> text its one error must contain (constructs the runtime does not read)
-KNOWN_GAPS = {"tcunit_FB_TcUnitRunner.TcPOU": "line 16, col 61: expected ':='"}  # FB_init arguments
+KNOWN_GAPS = {"tcunit_FB_TcUnitRunner.TcPOU": "line 16, col 49: FB_init arguments"}
 
 
 def test_every_object_has_a_source_row():
@@ -56,8 +56,9 @@ def test_the_folder_checks_as_one_project_and_names_the_known_gap(capsys):
     statuses = {p.name: p.status for p in report.pous}
     assert statuses.pop("FB_TCUNITRUNNER") == "error"
     assert set(statuses.values()) == {"ok"} and len(statuses) == 4  # 3 POUs and the interface
-    assert [str(e) for e in report.errors] == ["tcunit_FB_TcUnitRunner.TcPOU: POU FB_TCUNITRUNNER, "
-                                                f"{KNOWN_GAPS['tcunit_FB_TcUnitRunner.TcPOU']}, found ')'"]
+    assert [str(e) for e in report.errors] == [
+        "tcunit_FB_TcUnitRunner.TcPOU: POU FB_TCUNITRUNNER, line 16, col 49: FB_init arguments (an instance "
+        "declared as fb : FB(value)) are not supported here: set the instance's inputs by name, fb : FB(a := value)"]
     # the enum of another file resolves: no "not in the project" warning about it
     assert not [w for w in report.warnings if "E_ASSERTIONTYPE" in str(w).upper()]
     assert main(["st", "check", str(FIXTURES)]) == 2
@@ -181,13 +182,28 @@ def test_a_twincat_folder_runs_as_the_same_code_written_as_st(tmp_path):
     assert seen == [2, 4, 0] * 3  # the body, the property and the method all ran
 
 
-def test_graphical_bodies_and_foreign_xml_are_refused_where_they_are(tmp_path):
+def test_a_graphical_body_is_not_executable_and_the_rest_of_the_folder_is_still_checked(tmp_path):
+    ladder = TWINCAT_COUNTER.replace("<ST><![CDATA[_count := _count + step;]]></ST>",
+                                     "<LD><Network/></LD>")
+    broken = TWINCAT_MAIN.replace("seen := counter.Count;", "seen := counter.Count +;")
+    (tmp_path / "FB_Counter.TcPOU").write_text(ladder, encoding="utf-8")
+    (tmp_path / "MAIN.TcPOU").write_text(broken, encoding="utf-8")
+    report = check_files([tmp_path])
+    assert {p.name: p.status for p in report.pous} == {"FB_COUNTER": "not executable", "MAIN": "error"}
+    assert [(e.line, e.column) for e in report.errors] == [(16, 24)]  # the ';' after '+', in MAIN.TcPOU
+    project = load_project(tmp_path / "FB_Counter.TcPOU")
+    counter = project.pous["FB_COUNTER"]
+    assert counter.body.language == "LD" and [m.body.language for m in counter.methods] == ["ST"]
+
+
+def test_sfc_bodies_and_foreign_xml_are_refused_where_they_are(tmp_path):
     sfc = TWINCAT_MAIN.replace("<ST><![CDATA[counter(step := 2);", "<SFC><![CDATA[counter(step := 2);") \
         .replace("lamp := button;]]></ST>", "lamp := button;]]></SFC>")
     (tmp_path / "MAIN.TcPOU").write_text(sfc, encoding="utf-8")
-    with pytest.raises(StError, match="a SFC body; only ST bodies") as caught:
+    with pytest.raises(StError, match="MAIN: a SFC body; only ST is read here") as caught:
         load_project(tmp_path / "MAIN.TcPOU")
     assert caught.value.line == 12
+    assert check_files([tmp_path / "MAIN.TcPOU"]).pous[0].status == "error"  # reported, not a crash
     (tmp_path / "x.TcPOU").write_text("<project/>", encoding="utf-8")
     with pytest.raises(StError, match="not a TwinCAT PLC object"):
         load_project(tmp_path / "x.TcPOU")

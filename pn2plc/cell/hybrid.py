@@ -182,14 +182,15 @@ def _entries(mode: LinearMode, x0: np.ndarray, threshold: Threshold, horizon: fl
     for _ in range(count):
         x_next = advance(x)
         # g is monotone on each piece: the step split at the extremum of g, if it has one
-        pieces = [(0.0, step, False)]
+        g0, g1 = threshold.g(x), threshold.g(x_next)
+        pieces = [(0.0, step, g0, g1, False)]
         d0, d1 = float(c @ mode.derivative(x)), float(c @ mode.derivative(x_next))
         if d0 * d1 < 0:
             s_star = brentq(lambda s: slope_at(x, s), 0.0, step, xtol=TIME_TOL)
-            pieces = [(0.0, s_star, True), (s_star, step, False)]
+            g_star = g_at(x, s_star)
+            pieces = [(0.0, s_star, g0, g_star, True), (s_star, step, g_star, g1, False)]
         touched = False
-        for a, b, ends_at_extremum in pieces:
-            ga, gb = g_at(x, a), g_at(x, b)
+        for a, b, ga, gb, ends_at_extremum in pieces:
             if ends_at_extremum and threshold.touches(ga, gb):
                 s_event, touched = b, True  # g turns within the band: one event, at the extremum
             elif threshold.crosses(ga, gb) and not (touched and abs(ga) <= threshold.band):

@@ -74,7 +74,7 @@ class Run:
     time_per_mode: dict
     final_states: tuple
     final_x: tuple
-    samples: list  # (t, x, states, mode) at every event, for pictures
+    segments: list  # (start, end, x at start, LinearMode or None, states): the flow between events
 
     def summary(self) -> dict:
         return {"instance": self.instance, "events": self.events,
@@ -224,10 +224,9 @@ class HybridResource:
         states = list(self.resource.initial)
         data: dict = {}
         t = 0.0
-        events, samples, per_mode, spent = [], [], {}, set()
+        events, segments, per_mode, spent = [], [], {}, set()
         pending = list(requests)
         mode = self.mode_of(states)
-        samples.append((t, tuple(x), tuple(states), mode.name if mode else None))
         while True:
             watched = [self.threshold(n, x, data) for n in self.watched(states) if n not in spent]
             next_request = pending[0].time if pending else until
@@ -242,6 +241,8 @@ class HybridResource:
                 dt, occurring, source, values = horizon, (request.event,), "request", request.data
             else:
                 dt, occurring = horizon, ()
+            if dt > 0:
+                segments.append((t, t + dt, tuple(float(v) for v in x), mode, tuple(states)))
             if mode is not None and dt > 0:
                 x = mode.state_at(x, dt)
             key = mode.name if mode else "none"
@@ -259,12 +260,11 @@ class HybridResource:
                     spent.add(name)
                 events.append({"t": round(t, 12), "event": name, "source": source, "rows": fired,
                                "states": list(states), "x": [round(float(v), 12) for v in x]})
-                samples.append((t, tuple(x), tuple(states), mode.name if mode else None))
                 if len(events) > MAX_STEPS_PER_INSTANT and all(e["t"] == events[-1]["t"]
                                                                for e in events[-MAX_STEPS_PER_INSTANT:]):
                     raise Pn2plcError(f"'{self.instance}': conditions keep firing at t = {t:.9g} s")
         return Run(instance=self.instance, events=events, time_per_mode=per_mode, final_states=tuple(states),
-                   final_x=tuple(float(v) for v in x), samples=samples)
+                   final_x=tuple(float(v) for v in x), segments=segments)
 
     def _fire(self, event: str, states: list, x, data: dict) -> list[int]:
         """Fire, in each concurrent part, the first enabled row on ``event``; return their 1-based numbers."""

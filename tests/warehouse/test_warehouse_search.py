@@ -61,3 +61,24 @@ def test_out_of_order_nodes_drop_requests_and_paths():
     bench.configure(rt, layout, {n.name: n.name for n in layout.nodes}, **scenario)
     found = bench.search(rt, "A1")
     assert found["paths"] == [] and found["best"] == () and found["complete"]  # BL cuts zone B off
+
+
+def test_a_booked_location_answers_no_second_search():
+    layout = load_layout(LAYOUT)
+    scenario = layout.scenarios["thesis"]
+    by_id = {n.id: n.name for n in layout.nodes}
+    rt = bench.runtime({n.name: FB_TYPES[n.type] for n in layout.nodes})
+    bench.configure(rt, layout, {n.name: n.name for n in layout.nodes}, **scenario)
+    rt.write("A1.PC_END", True)  # an SU identified on the input point: the search books its destination
+    rt.write("A1.RFID_ID", 7)
+    rt.scan()
+    assert rt.read("A1.OCCUPIED")
+    first = bench.search(rt, "A1")
+    assert by_id[first["best"][-1]] == "B11" and rt.read("B11.BOOKED")
+    for _ in range(3):  # the SEARCH service goes back to idle before its next request
+        rt.scan()
+    second = bench.search(rt, "A1")  # the SU has not moved: B11 stays booked
+    got = {tuple(by_id[i] for i in path): length for path, length in second["paths"]}
+    others = [c for c in scenario["candidates"] if c != "B11"]
+    assert got == oracle.feasible_paths(layout, "A1", others, scenario["out_of_order"], scenario["elevators"])
+    assert got and all(p[-1] != "B11" for p in got) and second["complete"]

@@ -43,18 +43,22 @@ def maximal_siphon_within(net: PetriNet, places, *, _inputs_cache=None) -> froze
     return frozenset(current)
 
 
-def minimal_siphon_within(net: PetriNet, places, *, initially_marked: bool = False) -> frozenset:
+def minimal_siphon_within(net: PetriNet, places, *, initially_marked: bool = False,
+                          meets: tuple = ()) -> frozenset:
     """A minimal non-empty siphon inside the largest siphon of ``places`` (empty if none).
 
     Greedy: drop one place at a time (in name order) whenever a siphon remains
     without it; the result has no smaller siphon inside it that the greedy order
     could find. With ``initially_marked`` only siphons holding a token at the
-    initial marking count (a siphon empty from the start is no deadlock's doing)."""
+    initial marking count (a siphon empty from the start is no deadlock's doing); a siphon must also share a
+    place with every set in ``meets`` (e.g. the places marked at a legal final state: a siphon that a run
+    ending well empties must not be kept marked)."""
     inputs = _inputs(net)
     start = {p.name for p in net.places if p.marking > 0}
 
     def fits(siphon) -> bool:
-        return bool(siphon) and (not initially_marked or bool(siphon & start))
+        return (bool(siphon) and (not initially_marked or bool(siphon & start))
+                and all(not siphon.isdisjoint(m) for m in meets))
 
     current = maximal_siphon_within(net, places, _inputs_cache=inputs)
     if not fits(current):

@@ -104,6 +104,17 @@ class DeadlockReport:
         return "\n".join(lines) + "\n"
 
 
+def unfinished_phase_places(built: BuiltCell) -> frozenset:
+    """The task phase places with outgoing rows: a dead marking that marks none of them is a termination
+    (every task instance has finished), the one notion of a legal final state for analysis and prevention."""
+    cell = built.cell
+    out = set()
+    for name, info in built.unfolding.cell_map["places"].items():
+        if info["kind"] == "phase" and any(row.source == info["phase"] for row in cell.block(info["block"]).rows):
+            out.add(name)
+    return frozenset(out)
+
+
 def find_deadlocks(built: BuiltCell, *, max_states: int = 1_000_000, budget: MemoryBudget | None = None,
                    net=None) -> DeadlockReport:
     """Explore ``net`` (default: the cell's unfolded net; a supervised one may be given) and explain its deadlocks."""
@@ -113,14 +124,13 @@ def find_deadlocks(built: BuiltCell, *, max_states: int = 1_000_000, budget: Mem
     report = DeadlockReport(cell=built.cell.name, states=result.states, complete=result.complete,
                             reason=result.reason)
     names = net.place_names
+    unfinished = unfinished_phase_places(built)
     for state in result.deadlock_states:
         marked = [names[i] for i in range(len(names)) if result.markings[state][i] > 0]
-        sequence = result.sequence_to(int(state))
-        deadlock = explain.deadlock(int(state), marked, sequence)
-        if deadlock is None:
+        if unfinished.isdisjoint(marked):
             report.terminations += 1
         else:
-            report.deadlocks.append(deadlock)
+            report.deadlocks.append(explain.deadlock(int(state), marked, result.sequence_to(int(state))))
     return report
 
 
@@ -144,7 +154,7 @@ class _Explainer:
                          if r != info["block"])
         return f"{who}: {what}" + (f" ({used})" if used else "")
 
-    def deadlock(self, state: int, marked: list, sequence: list) -> Deadlock | None:
+    def deadlock(self, state: int, marked: list, sequence: list) -> Deadlock:
         tasks, resource_states, holders = [], {}, {}
         for name in marked:
             info = self.places.get(name)
@@ -183,8 +193,6 @@ class _Explainer:
                     blocked_events.append(f"{info['block']}.{info['instance']}: {event}")
             views.append(TaskView(task=info["block"], instance=info["instance"], phase=info["phase"],
                                   holds=info["holds"], waits=waits))
-        if all(not v.waits for v in views):
-            return None
         blocked = [v for v in views if v.waits]
         involved_resources = []
         for v in blocked:

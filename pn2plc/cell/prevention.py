@@ -18,7 +18,14 @@ Limits, said plainly: both need complete state spaces (a memory budget ends
 them with ``complete: false``); siphon control is not maximally permissive in
 general (its permissiveness is counted against the maximally permissive
 deadlock-avoiding supervisor of :mod:`pn2plc.supervisor.liveness`, computed on
-the same state space); both guarantee deadlock freedom, not liveness of every
+the same state space);
+
+A dead marking that marks none of the ``unfinished`` places (for a cell: every
+task instance has finished, :func:`pn2plc.cell.deadlocks.unfinished_phase_places`)
+is a legal final state, not a deadlock, for both methods as for ``cell
+analyze``: siphon control never keeps marked a siphon that such a state
+empties, and the permissiveness counts it among the legal states.
+ both guarantee deadlock freedom, not liveness of every
 transition (the unfolded cell has occurrences that no reachable marking
 enables); and they fail when a constraint has no admissible form with respect
 to uncontrollable transitions, when rounds stop adding siphons, or when no
@@ -57,6 +64,7 @@ class Prevention:
     admitted_states: int | None = None  # plant markings the siphon supervisor lets the cell reach
     admitted_are_live: bool | None = None  # every admitted marking is one of the live ones
     supervised_states: int | None = None
+    terminal_states: int | None = None  # legal final states among the admitted ones
     complete: bool = True  # False: a search stopped at the state limit or the memory budget
     method: str = SIPHONS
     history: list = field(default_factory=list)
@@ -69,6 +77,8 @@ class Prevention:
                 "permissiveness": {"plant_states": self.plant_states, "live_states": self.live_states,
                                    "admitted_states": self.admitted_states,
                                    "admitted_are_live": self.admitted_are_live,
+                                   "terminal_states": self.terminal_states,
+                                   "terminal_states_are": _TERMINAL_TEXT,
                                    "maximally_permissive": (self.admitted_states == self.live_states)
                                    if self.admitted_states is not None and self.live_states is not None else None},
                 "history": self.history}
@@ -88,6 +98,9 @@ class Prevention:
             lines.append(f"  permissiveness: {self.admitted_states} of the {self.live_states} plant states the "
                          f"maximally permissive deadlock-avoiding supervisor admits "
                          f"(plant: {self.plant_states} reachable states)")
+            if self.terminal_states:
+                lines.append(f"  {self.terminal_states} of the admitted states terminal (every task has finished): "
+                             "legal final states, not deadlocks, counted in both figures")
         return "\n".join(lines) + "\n"
 
 
@@ -95,6 +108,21 @@ _METHOD_TEXT = {SIPHONS: "siphon-based control (Ezpeleta, Colom, Martinez 1995),
                          "iterated",
                 COVERING: "maximally permissive: legal and first-met bad markings separated by linear constraints "
                           "(the vector-covering idea of Chen and Li)"}
+
+
+_TERMINAL_TEXT = ("terminal states where every task has finished, legal final states (not deadlocks), "
+                  "counted among the live and the admitted states")
+
+
+def _terminal(explored, unfinished) -> np.ndarray:
+    """Mask of the dead states of ``explored`` that mark none of the ``unfinished`` places."""
+    mask = np.zeros(explored.states, dtype=bool)
+    if unfinished is None or not explored.deadlock_states.size:
+        return mask
+    columns = [explored.net.place_index[p] for p in sorted(unfinished) if p in explored.net.place_index]
+    dead = explored.deadlock_states
+    mask[dead] = ~explored.markings[dead][:, columns].any(axis=1) if columns else True
+    return mask
 
 
 def _monitor_invariants(net: PetriNet, supervised: PetriNet) -> dict:
@@ -127,23 +155,27 @@ def siphon_constraint(name: str, siphon, invariants: dict) -> Constraint:
 
 
 def prevent_deadlocks(plant: PetriNet, *, method: str = SIPHONS, max_states: int = 1_000_000,
-                      budget_bytes: int | None = None, max_rounds: int = MAX_ROUNDS) -> Prevention:
-    """A supervised net without reachable deadlocks, by ``method`` (SIPHONS or COVERING), and its proof."""
+                      budget_bytes: int | None = None, max_rounds: int = MAX_ROUNDS,
+                      unfinished=None) -> Prevention:
+    """A supervised net without reachable deadlocks, by ``method`` (SIPHONS or COVERING), and its proof;
+    a dead marking that marks none of the ``unfinished`` places is a legal final state (default: none is)."""
     def budget():
         return MemoryBudget(budget_bytes) if budget_bytes else MemoryBudget()
 
     plant_result = explore(plant, max_states=max_states, budget=budget(), check_unbounded=False)
     if method == COVERING:
-        result = _covering(plant, plant_result)
+        result = _covering(plant, plant_result, unfinished)
     else:
-        result = _siphons(plant, plant_result, max_states, budget, max_rounds)
+        result = _siphons(plant, plant_result, max_states, budget, max_rounds, unfinished)
     if result.deadlock_free is None and result.reason is None:
         final = explore(result.supervised, max_states=max_states, budget=budget(), check_unbounded=False)
-        result.history.append({"round": result.rounds, "states": final.states,
-                               "deadlocks": int(final.deadlock_states.size), "complete": final.complete})
-        if final.deadlock_states.size:
+        final_terminal = _terminal(final, unfinished)
+        deadlocks = int(final.deadlock_states.size - final_terminal.sum())
+        result.history.append({"round": result.rounds, "states": final.states, "deadlocks": deadlocks,
+                               "terminal": int(final_terminal.sum()), "complete": final.complete})
+        if deadlocks:
             result.deadlock_free = False
-            result.reason = f"{final.deadlock_states.size} deadlock(s) remain"
+            result.reason = f"{deadlocks} deadlock(s) remain"
         elif not final.complete:
             result.complete = False
             result.reason = f"the search stopped before the end: {final.reason}"
@@ -151,18 +183,18 @@ def prevent_deadlocks(plant: PetriNet, *, method: str = SIPHONS, max_states: int
             result.deadlock_free = True
             result.supervised_states = final.states
         if result.deadlock_free and plant_result.complete:
-            _permissiveness(result, plant, plant_result, final)
+            _permissiveness(result, plant, plant_result, final, _terminal(plant_result, unfinished))
     return result
 
 
-def _covering(plant, plant_result) -> Prevention:
+def _covering(plant, plant_result, unfinished) -> Prevention:
     result = Prevention(supervised=None, constraints=[], siphons=[], rounds=1, deadlock_free=None,
                         method=COVERING)
     if not plant_result.complete:
         result.complete = False
         result.reason = f"the plant's state space is incomplete: {plant_result.reason}"
         return result
-    _, reached = deadlock_avoiding_states(plant_result)
+    _, reached = deadlock_avoiding_states(plant_result, _terminal(plant_result, unfinished))
     if not reached.any():
         result.deadlock_free = False
         result.reason = "every behaviour of the plant can be forced into a deadlock by uncontrollable events"
@@ -183,7 +215,7 @@ def _covering(plant, plant_result) -> Prevention:
     return result
 
 
-def _siphons(plant, plant_result, max_states, budget, max_rounds) -> Prevention:
+def _siphons(plant, plant_result, max_states, budget, max_rounds, unfinished) -> Prevention:
     constraints: list[Constraint] = []
     siphons: list = []
     result = Prevention(supervised=None, constraints=constraints, siphons=siphons, rounds=0, deadlock_free=None)
@@ -198,19 +230,23 @@ def _siphons(plant, plant_result, max_states, budget, max_rounds) -> Prevention:
             return result
         explored = plant_result if round_number == 1 else explore(supervised, max_states=max_states,
                                                                  budget=budget(), check_unbounded=False)
-        dead = explored.deadlock_states
+        terminal = _terminal(explored, unfinished)
+        dead = explored.deadlock_states[~terminal[explored.deadlock_states]]
         result.history.append({"round": round_number, "states": explored.states, "deadlocks": int(dead.size),
-                               "complete": explored.complete})
+                               "terminal": int(terminal.sum()), "complete": explored.complete})
         if dead.size == 0:
             result.supervised = supervised  # proven by the final search in prevent_deadlocks
             result.history.pop()
             return result
         invariants = _monitor_invariants(net, supervised) if constraints else {}
         names = supervised.place_names
+        # a siphon that a legal final state empties is emptied by finishing, not by a deadlock
+        finished = tuple(frozenset(names[i] for i in np.flatnonzero(explored.markings[s]))
+                         for s in np.flatnonzero(terminal))
         added = 0
         for state in dead:
             empty = [names[i] for i in range(len(names)) if explored.markings[state][i] == 0]
-            siphon = minimal_siphon_within(supervised, empty, initially_marked=True)
+            siphon = minimal_siphon_within(supervised, empty, initially_marked=True, meets=finished)
             if not siphon or siphon in siphons:
                 continue
             constraint = siphon_constraint(f"siphon_{len(constraints) + 1}", siphon, invariants)
@@ -229,8 +265,8 @@ def _siphons(plant, plant_result, max_states, budget, max_rounds) -> Prevention:
     return result
 
 
-def _permissiveness(result, plant, plant_result, final) -> None:
-    _, reached = deadlock_avoiding_states(plant_result)
+def _permissiveness(result, plant, plant_result, final, terminal) -> None:
+    _, reached = deadlock_avoiding_states(plant_result, terminal)
     result.plant_states = plant_result.states
     result.live_states = int(reached.sum())
     plant_columns = [result.supervised.place_index[p] for p in plant.place_names]
@@ -239,3 +275,4 @@ def _permissiveness(result, plant, plant_result, final) -> None:
     result.admitted_states = len(projected)
     indices = [plant_result.index_of(np.frombuffer(key, dtype=plant_result.markings.dtype)) for key in projected]
     result.admitted_are_live = all(i is not None and bool(reached[i]) for i in indices)
+    result.terminal_states = sum(1 for i in indices if i is not None and terminal[i])

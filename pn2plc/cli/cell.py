@@ -200,6 +200,7 @@ def run_analyze(args) -> int:
 
 def run_supervise(args) -> int:
     from pn2plc.atomic import write_text
+    from pn2plc.cell.deadlocks import unfinished_phase_places
     from pn2plc.cell.prevention import prevent_deadlocks
     from pn2plc.errors import Pn2plcError
     from pn2plc.io import dump_net_yaml
@@ -213,7 +214,7 @@ def run_supervise(args) -> int:
         return 4
     check_program(built)
     result = prevent_deadlocks(built.net, method=args.method, max_states=args.max_states,
-                               budget_bytes=args.max_memory)
+                               budget_bytes=args.max_memory, unfinished=unfinished_phase_places(built))
     if args.json:
         out(json.dumps(result.to_dict(), indent=2))
     else:

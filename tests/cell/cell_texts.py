@@ -97,3 +97,66 @@ instances:
   Mill: [m1, m2]
   Job: [j1, j2]
 """
+
+# Two jobs taking a Robot and a Machine in opposite order, with no restart row: the cell either
+# deadlocks (each job holds what the other waits for) or ends with both jobs finished.
+TWO_JOBS_NO_RESTART = """\
+name: two_jobs
+resources:
+  - name: Robot
+    kind: discrete
+    states: [idle, busy]
+    initial: [idle]
+    requests: [grab, free]
+    completions: []
+    transitions:
+      - {from: idle, when: grab, to: busy}
+      - {from: busy, when: free, to: idle}
+  - name: Machine
+    kind: discrete
+    states: [idle, held, working]
+    initial: [idle]
+    requests: [take, start, give]
+    completions: [done]
+    transitions:
+      - {from: idle, when: take, to: held}
+      - {from: held, when: start, after: T#2s, to: working}
+      - {from: working, when: done, to: held}
+      - {from: held, when: give, to: idle}
+tasks:
+  - name: JobA
+    phases: [ready, has_r, has_both, machining, machined, has_r2, end]
+    initial: ready
+    requests: [get_robot, get_machine, run, put_machine, put_robot]
+    completions: [machine_done]
+    transitions:
+      - {from: ready, when: get_robot, to: has_r}
+      - {from: has_r, when: get_machine, to: has_both}
+      - {from: has_both, when: run, to: machining}
+      - {from: machining, when: machine_done, to: machined}
+      - {from: machined, when: put_machine, to: has_r2}
+      - {from: has_r2, when: put_robot, to: end}
+    links:
+      - {event: get_robot, resource: Robot, count: 1, role: acquire, as: grab}
+      - {event: get_machine, resource: Machine, count: 1, role: acquire, as: take}
+      - {event: run, resource: Machine, count: 1, as: start}
+      - {event: machine_done, resource: Machine, count: 1, as: done}
+      - {event: put_machine, resource: Machine, count: 1, role: release, as: give}
+      - {event: put_robot, resource: Robot, count: 1, role: release, as: free}
+  - name: JobB
+    phases: [ready, has_m, has_both, has_r_only, end]
+    initial: ready
+    requests: [get_machine, get_robot, put_all, put_robot]
+    completions: []
+    transitions:
+      - {from: ready, when: get_machine, to: has_m}
+      - {from: has_m, when: get_robot, to: has_both}
+      - {from: has_both, when: put_all, to: has_r_only}
+      - {from: has_r_only, when: put_robot, to: end}
+    links:
+      - {event: get_machine, resource: Machine, count: 1, role: acquire, as: take}
+      - {event: get_robot, resource: Robot, count: 1, role: acquire, as: grab}
+      - {event: put_all, resource: Machine, count: 1, role: release, as: give}
+      - {event: put_robot, resource: Robot, count: 1, role: release, as: free}
+instances: {Robot: [r1], Machine: [m1], JobA: [a1], JobB: [b1]}
+"""

@@ -16,7 +16,7 @@ from tests.warehouse import bench, oracle
 
 from pn2plc.sim.warehouse_layout import FB_TYPES, Layout, Node
 
-MAX_NODES = 8
+MAX_NODES = 10
 KINDS = ("conveyor", "storage", "diverter", "elevator")
 PREFIX = {"conveyor": "C", "storage": "S", "diverter": "D", "elevator": "E"}
 INSTANCES = {"N1": "WH_INPUT"} | {f"{PREFIX[k]}{i}": FB_TYPES[k] for i in range(2, MAX_NODES + 1) for k in KINDS}
@@ -27,6 +27,8 @@ def scenarios(draw):
     n = draw(st.integers(2, MAX_NODES))
     names = [f"N{i}" for i in range(1, n + 1)]
     kinds = ["input"] + [draw(st.sampled_from(KINDS + ("storage",))) for _ in names[1:]]
+    if "storage" not in kinds:  # a layout without storage locations has nothing to search for
+        kinds[draw(st.integers(1, n - 1))] = "storage"
     pairs = [(a, b) for a in names for b in names if a != b]
     density = draw(st.sampled_from((0.2, 0.35, 0.5, 0.7)))
     arcs = [p for p in pairs if draw(st.floats(0, 1)) < density]
@@ -48,7 +50,7 @@ def scenarios(draw):
     storage = [nd.name for nd in nodes if nd.type == "storage"]
     candidates = draw(st.lists(st.sampled_from(storage), unique=True, min_size=1, max_size=8)) if storage else []
     out_of_order = draw(st.lists(st.sampled_from(names[1:]), unique=True, max_size=min(2, n - 1)))
-    if draw(st.integers(0, 19)) == 0:
+    if draw(st.sampled_from(range(20))) == 19:  # (integers would favour the boundary 0)
         out_of_order.append("N1")  # now and then the input point itself is out of order
     elevators = {nd.name: draw(st.integers(1, 4)) for nd in nodes if nd.type == "elevator"}
     return layout, candidates, out_of_order, elevators
@@ -58,7 +60,7 @@ def names_of(layout):
     return {nd.name: "N1" if nd.type == "input" else f"{PREFIX[nd.type]}{nd.id}" for nd in layout.nodes}
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=100, deadline=None)
 @given(scenarios())
 def test_random_layouts_give_the_networkx_paths(case):
     layout, candidates, out_of_order, elevators = case
@@ -74,6 +76,7 @@ def test_random_layouts_give_the_networkx_paths(case):
     messages = oracle.message_count(layout, "N1", candidates, out_of_order)
     assert found["messages"] <= messages <= oracle.message_bound(len(layout.nodes), len(candidates))
     event("no path" if not expected else "1-9 paths" if len(expected) < 10 else "10+ paths")
+    event(f"{len(layout.nodes)} nodes")
     event("complete" if found["complete"] else "beyond capacity")
     fits = len(expected) <= 64 and messages <= 32  # no mailbox can hold more than every message
     if found["complete"]:

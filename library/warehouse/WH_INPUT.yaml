@@ -54,8 +54,14 @@ methods:
         NO_ROUTE := LOCMAP^.SCAN - PICK_SCAN >= RETRY_SCANS;
       END_IF;
   - name: StartSearch
-    comment: Forget the last answers and send a storage request to every candidate.
-    locals: [{name: K, type: INT}, {name: CAND, type: INT}, {name: NOPATH, type: "ARRAY[1..24] OF INT"}]
+    comment: Forget the last answers and send one storage request to every candidate (a candidate given twice gets one).
+    locals:
+      - {name: K, type: INT}
+      - {name: J, type: INT}
+      - {name: CAND, type: INT}
+      - {name: FRESH, type: BOOL}
+      - {name: ASKED, type: "ARRAY[1..8] OF INT", comment: the candidates already sent a request}
+      - {name: NOPATH, type: "ARRAY[1..24] OF INT"}
     body: |
       PATHS := 0;
       ANS_OVERFLOW := FALSE;
@@ -81,7 +87,14 @@ methods:
         ELSE
           CAND := CAND_8;
         END_CASE;
-        IF CAND <> 0 AND CAND <> ID THEN
+        FRESH := CAND <> 0 AND CAND <> ID;
+        FOR J := 1 TO K - 1 DO
+          IF ASKED[J] = CAND THEN
+            FRESH := FALSE;
+          END_IF;
+        END_FOR;
+        ASKED[K] := CAND;
+        IF FRESH THEN
           PTMAP^.Send(DEST := CAND, KIND := 1, SENDER := ID, DIST := 0, HOPS := 0, PATH := NOPATH);
         END_IF;
       END_FOR;

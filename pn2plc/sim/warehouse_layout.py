@@ -224,6 +224,8 @@ def _scenario(doc, layout, name, raw) -> dict:
                 raise doc.error(f"'{node}' is not an elevator", where + (key, k), element=element)
             if key == "candidates" and names[node].type != "storage":
                 raise doc.error(f"'{node}' is not a storage location", where + (key, k), element=element)
+            if key != "elevators" and node in value[:k]:
+                raise doc.error(f"'{node}' is listed twice", where + (key, k), element=element)
         if key == "candidates" and len(value) > 8:
             raise doc.error("at most 8 candidates (CAND_1..CAND_8 of WH_INPUT)", where + (key,), element=element)
         out[key] = dict(value) if key == "elevators" else list(value)

@@ -95,6 +95,9 @@ def test_simulate_command_prints_the_warehouse_summary(tmp_path, capsys):
      "<input>:6:20: scenario 's': 'A1' is not a storage location"),
     ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\nscenarios:\n  s: {out_of_order: 3}\n",
      "<input>:6:21: scenario 's': out_of_order is a list of node names"),
+    ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\n  S1: {type: storage, level: 1, length: 10}\n"
+     "scenarios:\n  s: {candidates: [S1, S1]}\n",
+     "<input>:7:24: scenario 's': 'S1' is listed twice"),
     ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\n  A_B: {type: storage, level: 1, length: 10}\n",
      "<input>:5:3: node 'A_B': a node name is a letter followed by letters and digits"),
     ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\n  2B: {type: storage, level: 1, length: 10}\n",

@@ -82,3 +82,17 @@ def test_a_booked_location_answers_no_second_search():
     others = [c for c in scenario["candidates"] if c != "B11"]
     assert got == oracle.feasible_paths(layout, "A1", others, scenario["out_of_order"], scenario["elevators"])
     assert got and all(p[-1] != "B11" for p in got) and second["complete"]
+
+
+def test_a_candidate_given_twice_gets_one_storage_request():
+    layout = load_layout(LAYOUT)
+    scenario = dict(layout.scenarios["thesis"], candidates=["B11", "B10", "B11", "B10", "B6"])
+    rt = bench.runtime({n.name: FB_TYPES[n.type] for n in layout.nodes})
+    bench.configure(rt, layout, {n.name: n.name for n in layout.nodes}, **scenario)
+    found = bench.search(rt, "A1")
+    once = ["B11", "B10", "B6"]
+    assert found["messages"] == oracle.message_count(layout, "A1", once, scenario["out_of_order"])
+    by_id = {n.id: n.name for n in layout.nodes}
+    got = [tuple(by_id[i] for i in path) for path, _length in found["paths"]]
+    assert len(got) == len(set(got)) == len(oracle.feasible_paths(layout, "A1", once, scenario["out_of_order"],
+                                                                  scenario["elevators"]))

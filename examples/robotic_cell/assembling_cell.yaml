@@ -137,6 +137,9 @@ tasks:
       - {event: wrk_go_to_pos, direction: output, data: posDes}
       - {event: start_drilling, direction: output, data: dTime}
   - name: Assembling
+    # Assembling's requests go first in each scan: with Drilling first (the declaration order), Drilling
+    # takes the Watcher again as soon as it is back at ready, and under the supervisor Assembling never runs.
+    priority: -1
     phases: [ready, wrk_acquired, hmn_acquired, hmn_driving, wrk_close, hmn_released, wrk_positioning,
              wrk_positioned, assembling, assembled, wtc_acquired, inspecting, passed,
              wtc_released, failed, wtc_released_failed, hmn_reacquired, removing_rivets, rivets_removed, end]

@@ -118,6 +118,7 @@ class Task:
     conditions: dict = field(default_factory=dict, hash=False, compare=False)
     label: str | None = None
     where: tuple = ()
+    priority: int = 0  # scan order of its transitions: smaller first
 
     @property
     def is_task(self) -> bool:

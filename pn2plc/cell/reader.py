@@ -296,7 +296,7 @@ class _Reader:
                     completions=completions, rows=rows, links=tuple(links),
                     data=self._data(raw, base, events | _row_events(rows)),
                     actions=self._actions(raw, base, phases, "phase"), conditions=dict(raw.get("conditions") or {}),
-                    label=raw.get("label"), where=self.position(base))
+                    label=raw.get("label"), where=self.position(base), priority=raw.get("priority", 0))
         try:
             holdings(task)
         except Pn2plcError as problem:

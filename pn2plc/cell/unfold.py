@@ -27,7 +27,7 @@ from __future__ import annotations
 import math
 import re
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from pn2plc.cell.merge import COMPLETION, DELAY, REQUEST, RESOURCE_INTERNAL, TASK_INTERNAL, ColouredModel
 from pn2plc.model import CONTROLLABLE, TIMED, UNCONTROLLABLE, PetriNet, Place, Transition
@@ -111,6 +111,7 @@ def unfold(model: ColouredModel) -> Unfolding:
         transitions.append(Transition(name=name, pre=pre, post=post, **fields))
         transition_of[m].append(name)
         transition_info[name] = info
+    transitions = _task_priorities(cell, transitions, transition_info)
     instances = {i: {"type": r.name} for r in cell.resources for i in cell.instances.get(r.name, ())}
     net = PetriNet(name=cell.name, places=places, transitions=transitions, instances=instances)
     cell_map = {"schema": MAP_SCHEMA, "cell": cell.name, "places": place_info, "transitions": transition_info,
@@ -175,3 +176,14 @@ def _continuous(cell, place_of) -> dict:
                            "places": [place_of[(resource.name, s, (instance,))] for s in m.states]}
                           for m in spec.modes]}
     return out
+
+
+def _task_priorities(cell, transitions: list, info: dict) -> list:
+    """Scan priorities from the tasks' ``priority`` (smaller first; resources count 0; ties keep the
+    declaration order), so that a cell can say whose requests win a conflict in the generated code."""
+    tasks = {t.name: t.priority for t in cell.tasks}
+    if not any(tasks.values()):
+        return transitions
+    order = sorted(range(len(transitions)), key=lambda i: (tasks.get(info[transitions[i].name]["block"], 0), i))
+    rank = {i: k for k, i in enumerate(order)}
+    return [replace(t, priority=rank[i]) for i, t in enumerate(transitions)]

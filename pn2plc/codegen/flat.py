@@ -9,6 +9,7 @@ from pn2plc.codegen import iec
 from pn2plc.codegen.names import comment_text
 from pn2plc.codegen.plan import NetPlan, timer_name
 from pn2plc.codegen.scan import flag_declarations, mark_statements, run_length, timer_array, timer_element
+from pn2plc.codegen.statements import Assign, Here, if_
 
 BOOL = iec.Elementary("BOOL")
 
@@ -31,9 +32,8 @@ class FlatStyle:
             terms.append(test)
         return " AND ".join(terms) if terms else "TRUE"
 
-    def mark(self, plan: NetPlan, targets, out) -> None:
-        for line in mark_statements(plan, targets, lambda t: self.candidate(plan, t)):
-            out(line)
+    def mark(self, plan: NetPlan, targets) -> list:
+        return mark_statements(plan, targets, lambda t: self.candidate(plan, t))
 
     def after_fire(self, plan: NetPlan, t: int) -> list:
         # Places that gained tokens may enable their consumers; t itself may still be enabled.
@@ -45,10 +45,9 @@ class FlatStyle:
             targets.remove(t)
         return mark_statements(plan, targets, lambda c: self.candidate(plan, c))
 
-    def fire(self, plan: NetPlan, t: int, out, after) -> tuple:
-        net = plan.net
-        changes = net.change_arcs[t]
-        touched = {}
+    def fire(self, plan: NetPlan, t: int, after) -> list:
+        """The firing of t (tagged fire, and place for each marking it changes), then ``after``."""
+        changes = plan.net.change_arcs[t]
         guard = []
         if plan.overflow_guard:
             for p, d in changes:
@@ -56,24 +55,14 @@ class FlatStyle:
                     guard.append(f"({self.marking(p)} > {plan.marking_limit - d})")
                 elif p in plan.switched:
                     guard.append(f"({self.marking(p)} < {-plan.marking_limit - d})")
-        first = out.next_line
-        if guard:
-            out(f"IF {' OR '.join(guard)} THEN")
-            out.indent()
-            out("OVERFLOW := TRUE;  (* refused: a marking would overflow *)")
-            out("FAULT_COUNT := FAULT_COUNT + 1;")
-            out.dedent()
-            out("ELSE")
-            out.indent()
-        for p, d in changes:
-            m = self.marking(p)
-            touched[p] = out(f"{m} := {m} {'+' if d > 0 else '-'} {abs(d)};")
-        for line in after:
-            out(line)
-        if guard:
-            out.dedent()
-            out("END_IF;")
-        return first, touched
+        firing = [Assign(m, f"{m} {'+' if d > 0 else '-'} {abs(d)}", element=(("place", p),))
+                  for p, d in changes for m in (self.marking(p),)]
+        firing += after
+        if not guard:
+            return [Here((("fire", t),)), *firing]
+        return [if_(" OR ".join(guard), [Assign("OVERFLOW", "TRUE", "refused: a marking would overflow"),
+                                         Assign("FAULT_COUNT", "FAULT_COUNT + 1")],
+                    orelse=firing, element=(("fire", t),))]
 
     def variables(self, plan: NetPlan) -> dict:
         """Variable lists specific to this style, by list kind."""
@@ -93,8 +82,8 @@ class FlatStyle:
             local.append(iec.Variable(name, vtype, init))
         return {"VAR_OUTPUT": outputs, "VAR": local}
 
-    def preamble(self, plan: NetPlan, out) -> None:
-        pass
+    def preamble(self, plan: NetPlan) -> list:
+        return []
 
     def timer(self, plan: NetPlan, k: int) -> str:
         # The portable flat style has one TON per timed transition, not an array of

@@ -176,7 +176,7 @@ def build_project(net, options: GenerateOptions) -> tuple[iec.Project, NetPlan, 
 
         style = OopStyle(options.alloc)
         data_types, pous = runtime_units(plan)
-    program, mapping = build_program(plan, style, header)
+    program, mapping = build_program(plan, style, header, target.printer())
     # FB types of the instances that the library ships go into the project too.
     from pn2plc.codegen.library import units_for
 

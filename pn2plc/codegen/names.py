@@ -50,7 +50,7 @@ def is_keyword(name: str) -> bool:
 
 def is_valid_identifier(name: str) -> bool:
     """A safe IEC identifier: the syntax, no ``__``, no trailing ``_``, no keyword."""
-    return (bool(_IDENT.match(name)) and "__" not in name and not name.endswith("_")
+    return (bool(_IDENT.fullmatch(name)) and "__" not in name and not name.endswith("_")
             and not is_keyword(name))
 
 
@@ -61,6 +61,8 @@ def sanitize(name: str, fallback: str = "N") -> str:
     ``Fullen``), every other character becomes ``_``, runs of ``_`` collapse,
     a leading digit gets the ``fallback`` prefix, keywords get a ``_N`` suffix.
     """
+    if isinstance(name, str) and is_valid_identifier(name) and not name.startswith("_"):
+        return name  # fast path (most net names): nothing below would change it
     text = unicodedata.normalize("NFKD", str(name))
     text = "".join(ch for ch in text if not unicodedata.combining(ch))
     text = re.sub(r"[^A-Za-z0-9_]", "_", text)

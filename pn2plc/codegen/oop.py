@@ -18,6 +18,7 @@ from pn2plc.codegen import iec
 from pn2plc.codegen.library import net_runtime
 from pn2plc.codegen.plan import NetPlan
 from pn2plc.codegen.scan import flag_declarations, run_length, timer_array, timer_element
+from pn2plc.codegen.statements import Assign, Call, Case, Comment, For, Return, if_
 
 # VAR_OUTPUT of the dynamic allocation: TRUE when __NEW returned 0 and the program does nothing,
 # so that an HMI can say why.
@@ -50,25 +51,22 @@ class OopStyle:
     def enabled(self, plan: NetPlan, t: int) -> str:
         return f"PN_TRANSITIONS[{t + 1}].enabled()"
 
-    def mark(self, plan: NetPlan, targets, out) -> None:
-        for t in dict.fromkeys(targets):
-            out(f"PN_TRANSITIONS[{t + 1}].markCandidate();")
+    def mark(self, plan: NetPlan, targets) -> list:
+        return [Call(f"PN_TRANSITIONS[{t + 1}].markCandidate") for t in dict.fromkeys(targets)]
 
     def after_fire(self, plan: NetPlan, t: int) -> list:
         tr = plan.net.transitions[t]
         if tr.kind == "uncontrollable" and tr.edge == "rising":
             return []
         # t may still be enabled; the places that gained tokens marked their consumers.
-        return [f"PN_TRANSITIONS[{t + 1}].markCandidate();"]
+        return [Call(f"PN_TRANSITIONS[{t + 1}].markCandidate")]
 
-    def fire(self, plan: NetPlan, t: int, out, after) -> tuple:
-        with out.block(f"IF PN_TRANSITIONS[{t + 1}].fire() THEN") as first:
-            for line in after:
-                out(line)
-            out.otherwise()
-            out("OVERFLOW := TRUE;  (* refused: a marking would overflow *)")
-            out("FAULT_COUNT := FAULT_COUNT + 1;")
-        return first, {p: first for p, _d in plan.net.change_arcs[t]}
+    def fire(self, plan: NetPlan, t: int, after) -> list:
+        """The firing of t (tagged fire, and place for each marking it changes), then ``after``."""
+        tags = (("fire", t),) + tuple(("place", p) for p, _d in plan.net.change_arcs[t])
+        return [if_(f"PN_TRANSITIONS[{t + 1}].fire()", after,
+                    orelse=[Assign("OVERFLOW", "TRUE", "refused: a marking would overflow"),
+                            Assign("FAULT_COUNT", "FAULT_COUNT + 1")], element=tags)]
 
     def timer(self, plan: NetPlan, k: int) -> str:
         return timer_element(k)
@@ -148,95 +146,91 @@ class OopStyle:
     def _gated_count(arcs) -> int:
         return sum(1 for a in arcs if a[3] == 3)
 
-    def preamble(self, plan: NetPlan, out) -> None:
+    def preamble(self, plan: NetPlan) -> list:
         """First scan: the initial marking. First scan and after an online change that
         moved the program's data (static alloc): link places and transitions."""
         static = self.alloc == "static"
+        out = []
         if not static:
-            out.comment("alloc dynamic: needs 'Use dynamic memory allocation' (heap size) in the "
-                        "application properties; __NEW is a CODESYS extension. The lists are built once: "
-                        "an online change that moves the program's data needs a reset.")
-        out.comment("first scan: the initial marking")
-        with out.block("IF NOT PN_READY THEN"):
-            out("PN_READY := TRUE;")
-            if plan.net.places:
-                with out.block(f"FOR PN_K := 1 TO {len(plan.net.places)} DO", "END_FOR;"):
-                    out(f"places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], "
-                        f"MAX_MARKING := {plan.marking_limit});")
-            if not static:
-                out.comment("link places and transitions from the constant tables")
-                self._link(plan, out)
+            out.append(Comment("alloc dynamic: needs 'Use dynamic memory allocation' (heap size) in the "
+                               "application properties; __NEW is a CODESYS extension. The lists are built once: "
+                               "an online change that moves the program's data needs a reset."))
+        out.append(Comment("first scan: the initial marking"))
+        first = [Assign("PN_READY", "TRUE")]
+        if plan.net.places:
+            first.append(For("PN_K", 1, len(plan.net.places), [
+                Call("places[PN_K].setInitialMarking",
+                     [("M0", "PN_M_INIT[PN_K]"), ("MAX_MARKING", str(plan.marking_limit))])]))
+        if not static:
+            first.append(Comment("link places and transitions from the constant tables"))
+            first += self._link(plan)
+        out.append(if_("NOT PN_READY", first))
         if static:
-            out.comment("first scan, and after an online change moved the program's data (its pointers would be "
-                        "stale): link places and transitions from the constant tables; markings are kept")
-            with out.block("IF PN_LINKED_AT <> ADR(PN_TRANSITIONS[1]) THEN"):
-                out("PN_LINKED_AT := ADR(PN_TRANSITIONS[1]);")
-                # every transition is re-evaluated once: candidate flags are only ever conservative
-                for name, size, _init in flag_declarations(plan):
-                    if size is None:
-                        out(f"{name} := TRUE;")
-                    elif size == 1:
-                        out(f"{name}[1] := TRUE;")
-                    else:
-                        with out.block(f"FOR PN_K := 1 TO {size} DO", "END_FOR;"):
-                            out(f"{name}[PN_K] := TRUE;")
-                self._link(plan, out)
+            out.append(Comment("first scan, and after an online change moved the program's data (its pointers "
+                               "would be stale): link places and transitions from the constant tables; markings "
+                               "are kept"))
+            relink = [Assign("PN_LINKED_AT", "ADR(PN_TRANSITIONS[1])")]
+            # every transition is re-evaluated once: candidate flags are only ever conservative
+            for name, size, _init in flag_declarations(plan):
+                if size is None:
+                    relink.append(Assign(name, "TRUE"))
+                elif size == 1:
+                    relink.append(Assign(f"{name}[1]", "TRUE"))
+                else:
+                    relink.append(For("PN_K", 1, size, [Assign(f"{name}[PN_K]", "TRUE")]))
+            relink += self._link(plan)
+            out.append(if_("PN_LINKED_AT <> ADR(PN_TRANSITIONS[1])", relink))
         else:
-            with out.block("IF PN_ALLOC_FAULT THEN"):
-                out("RETURN;  (* the net could not be built: no scan runs *)")
+            out.append(if_("PN_ALLOC_FAULT", [Return("the net could not be built: no scan runs")]))
+        return out
 
-    def _link(self, plan: NetPlan, out) -> None:
+    def _link(self, plan: NetPlan) -> list:
         """Build the arc lists of the transitions and the consumer lists of the places."""
         net = plan.net
         arcs, links = self._tables(plan)
         plain = [a for a in arcs if a[3] != 3]
         gated = [a for a in arcs if a[3] == 3]
         static = self.alloc == "static"
+        out = []
         if links:
-            with out.block(f"FOR PN_K := 1 TO {len(net.places)} DO", "END_FOR;"):
-                out("places[PN_K].clearConsumers();")
+            out.append(For("PN_K", 1, len(net.places), [Call("places[PN_K].clearConsumers")]))
         if net.transitions:
-            with out.block(f"FOR PN_K := 1 TO {len(net.transitions)} DO", "END_FOR;"):
-                out("CASE PN_T_PHASE[PN_K] OF")
-                for phase, code in PHASE_CODE.items():
-                    if plan.phases[phase]:
-                        out(f"{code}: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_{phase}"
-                            f"[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_{phase}), ARMED := PN_T_ARMED[PN_K]);")
-                out("END_CASE;")
+            out.append(For("PN_K", 1, len(net.transitions), [Case("PN_T_PHASE[PN_K]", [
+                (code, Call("PN_TRANSITIONS[PN_K].setArcs",
+                            [("GROUP_FLAG", f"ADR(PN_CG_{phase}[PN_T_GROUP[PN_K]])"),
+                             ("PHASE_FLAG", f"ADR(PN_ANY_{phase})"), ("ARMED", "PN_T_ARMED[PN_K]")]))
+                for phase, code in PHASE_CODE.items() if plan.phases[phase]])]))
         if plain:
-            with out.block(f"FOR PN_K := 1 TO {len(plain)} DO", "END_FOR;"):
-                if not static:
-                    _allocate(out, "PN_PA", "PN_ARC")
-                parc = "ADR(PN_ARCS[PN_K])" if static else "PN_PA"
-                with out.block("IF PN_ARC_KIND[PN_K] = 1 THEN"):
-                    out(f"PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := {parc}, "
-                        f"PPLACE := ADR(places[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);")
-                    out.otherwise()
-                    out(f"PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := {parc}, "
-                        f"PPLACE := ADR(places[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);")
+            body = [] if static else _allocate("PN_PA", "PN_ARC")
+            parc = "ADR(PN_ARCS[PN_K])" if static else "PN_PA"
+            place = ("PPLACE", "ADR(places[PN_ARC_P[PN_K]])")
+            body.append(if_("PN_ARC_KIND[PN_K] = 1", [
+                Call("PN_TRANSITIONS[PN_ARC_T[PN_K]].update",
+                     [("PARC", parc), place, ("WEIGHT", "PN_ARC_W[PN_K]"), ("PGATE", "0")])],
+                orelse=[Call("PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange",
+                             [("PARC", parc), place, ("DELTA", "PN_ARC_W[PN_K]")])]))
+            out.append(For("PN_K", 1, len(plain), body))
         for k, (t, p, w, _kind) in enumerate(gated, start=len(plain) + 1):
             switch = plan.sources[plan.switch_source[p]].expr
-            out.comment(f"{net.transitions[t].name}: arc from switchable monitor {net.places[p].name}, "
-                        f"restricts while {switch} is TRUE")
+            out.append(Comment(f"{net.transitions[t].name}: arc from switchable monitor {net.places[p].name}, "
+                               f"restricts while {switch} is TRUE"))
             if static:
                 parc = f"ADR(PN_ARCS[{k}])"
             else:
-                _allocate(out, "PN_PA", "PN_ARC")
+                out += _allocate("PN_PA", "PN_ARC")
                 parc = "PN_PA"
-            out(f"PN_TRANSITIONS[{t + 1}].update(PARC := {parc}, PPLACE := ADR(places[{p + 1}]), WEIGHT := {w}, "
-                f"PGATE := ADR({switch}));")
+            out.append(Call(f"PN_TRANSITIONS[{t + 1}].update", [("PARC", parc), ("PPLACE", f"ADR(places[{p + 1}])"),
+                                                                ("WEIGHT", str(w)), ("PGATE", f"ADR({switch})")]))
         if links:
-            with out.block(f"FOR PN_K := 1 TO {len(links)} DO", "END_FOR;"):
-                if not static:
-                    _allocate(out, "PN_PL", "PN_LINK")
-                plink = "ADR(PN_LINKS[PN_K])" if static else "PN_PL"
-                out(f"places[PN_LINK_P[PN_K]].setArcs(PLINK := {plink}, "
-                    f"PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));")
+            body = [] if static else _allocate("PN_PL", "PN_LINK")
+            plink = "ADR(PN_LINKS[PN_K])" if static else "PN_PL"
+            body.append(Call("places[PN_LINK_P[PN_K]].setArcs",
+                             [("PLINK", plink), ("PTRANS", "ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]])")]))
+            out.append(For("PN_K", 1, len(links), body))
+        return out
 
 
-def _allocate(out, pointer: str, node_type: str) -> None:
+def _allocate(pointer: str, node_type: str) -> list:
     """``pointer := __NEW(node_type)``, leaving the link step with PN_ALLOC_FAULT when the heap is full."""
-    out(f"{pointer} := __NEW({node_type});")
-    with out.block(f"IF {pointer} = 0 THEN"):
-        out("PN_ALLOC_FAULT := TRUE;")
-        out("RETURN;")
+    return [Assign(pointer, f"__NEW({node_type})"),
+            if_(f"{pointer} = 0", [Assign("PN_ALLOC_FAULT", "TRUE"), Return()])]

@@ -6,7 +6,8 @@ from __future__ import annotations
 from pn2plc.codegen import iec
 from pn2plc.codegen.names import comment_text
 from pn2plc.codegen.plan import NetPlan
-from pn2plc.codegen.scan import Lines, write_pointer_bindings, write_scan
+from pn2plc.codegen.printer import Lines, StPrinter
+from pn2plc.codegen.scan import line_recorder, pointer_bindings, scan_statements
 
 BOOL = iec.Elementary("BOOL")
 
@@ -66,14 +67,16 @@ def declaration_order(instances) -> list:
     return [named[name] for c in order for name in by_cycle[c]]
 
 
-def build_program(plan: NetPlan, style, header: str) -> tuple[iec.Pou, dict]:
-    """The coordination POU and its mapping (line numbers are body lines, 1-based)."""
+def build_program(plan: NetPlan, style, header: str, printer=StPrinter) -> tuple[iec.Pou, dict]:
+    """The coordination POU and its mapping (line numbers are body lines, 1-based, as
+    ``printer``, the target's, prints the statements)."""
     net = plan.net
     mapping = _mapping_skeleton(plan, style)
     out = Lines()
-    write_pointer_bindings(plan, declaration_order(plan.instances), out)
-    style.preamble(plan, out)
-    write_scan(plan, style, out, mapping)
+    print_statements = printer(out, line_recorder(plan, mapping)).print
+    print_statements(pointer_bindings(plan, declaration_order(plan.instances)))
+    print_statements(style.preamble(plan))
+    print_statements(scan_statements(plan, style, mapping))
     body = out.text()
 
     inputs = [iec.Variable(name, BOOL, None, comment_text(original) if original != name else None)

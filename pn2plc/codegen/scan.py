@@ -1,6 +1,7 @@
 """The scan of the coordination program, shared by both code styles.
 
-One function writes the five steps of the scan contract (SEMANTICS.md) as ST;
+One function builds the five steps of the scan contract (SEMANTICS.md) as
+statements (:mod:`pn2plc.codegen.statements`; the target's printer writes them);
 a *style* object says how to read the marking, test enabling, fire and flag a
 transition (flat: a marking array and inline updates; oop: PN_PLACE and
 PN_TRANSITION instances). Work per scan follows change: a transition is
@@ -11,73 +12,16 @@ a handful of flags plus the change detection of the inputs.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from contextlib import contextmanager
-
 from pn2plc.codegen import iec
-from pn2plc.codegen.names import comment_text
 from pn2plc.codegen.plan import GROUP_SIZE, NetPlan
-from pn2plc.codegen.standard_fbs import write_standard_call
+from pn2plc.codegen.printer import Lines
+from pn2plc.codegen.standard_fbs import standard_call
+from pn2plc.codegen.statements import Assign, Call, Comment, For, if_
 from pn2plc.model import RISING, TIMED, UNCONTROLLABLE, format_duration
 
 PHASE_NAMES = {"U": "uncontrollable", "T": "timed", "C": "controllable"}
-
-
-class Lines:
-    """ST text with 1-based line numbers, so the mapping can point into the body.
-
-    Lines are joined into chunks as they come rather than kept as millions of
-    small strings: a 100k-transition body is 3 million lines, and that many live
-    objects cost memory and cache misses that made generation grow faster than
-    the net."""
-
-    CHUNK = 4096  # lines per joined chunk
-
-    def __init__(self):
-        self._chunks: list[str] = []
-        self._pending: list[str] = []
-        self._count = 0
-        self.depth = 0
-
-    def __call__(self, text: str = "") -> int:
-        self._pending.append(("    " * self.depth + text) if text else "")
-        if len(self._pending) == self.CHUNK:
-            self._chunks.append("\n".join(self._pending))
-            self._pending = []
-        self._count += 1
-        return self._count
-
-    def comment(self, text: str) -> int:
-        return self(f"(* {comment_text(text)} *)")
-
-    def indent(self):
-        self.depth += 1
-
-    @contextmanager
-    def block(self, opening: str, closing: str = "END_IF;") -> Iterator[int]:
-        """``opening``, the statements written inside the ``with`` one level in, then
-        ``closing``; yields the opening's line number."""
-        line = self(opening)
-        self.indent()
-        yield line
-        self.dedent()
-        self(closing)
-
-    def otherwise(self, text: str = "ELSE") -> None:
-        """``ELSE`` (or ``ELSIF ...``) inside a block."""
-        self.dedent()
-        self(text)
-        self.indent()
-
-    def dedent(self):
-        self.depth -= 1
-
-    @property
-    def next_line(self) -> int:
-        return self._count + 1
-
-    def text(self) -> str:
-        return "\n".join(self._chunks + (["\n".join(self._pending)] if self._pending else []))
+TRUE = "TRUE"
+FALSE = "FALSE"
 
 
 def group_flag(phase: str, group: int) -> str:
@@ -88,50 +32,49 @@ def any_flag(phase: str) -> str:
     return f"PN_ANY_{phase}"
 
 
-def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
-    """The body of the coordination program after the style's own preamble."""
+def line_recorder(plan: NetPlan, mapping: dict):
+    """record((kind, key), line): the printer's line of a tagged statement, into the mapping."""
     net = plan.net
     # By index: the line records, looked up once (no hashing of names per firing).
     transition_lines = [mapping["transitions"][t.name]["lines"] for t in net.transitions]
     place_lines = [mapping["places"][p.name]["lines"] for p in net.places]
+    instances = mapping["instances"]
+
+    def record(tag, line):
+        kind, key = tag
+        if kind == "place":
+            place_lines[key].append(line)
+        elif kind == "instance":
+            instances[key]["line"] = line
+        else:  # evaluate | fire | fault
+            transition_lines[key][kind] = line
+    return record
+
+
+def scan_statements(plan: NetPlan, style, mapping: dict):
+    """The body of the coordination program after the style's own preamble, as statements."""
+    net = plan.net
 
     def fired(t: int, extra=()):
         """Fire t, then the statements that follow a successful firing."""
-        after = list(extra) + style.after_fire(plan, t)
-        first, touched = style.fire(plan, t, out, after)
-        transition_lines[t]["fire"] = first
-        for p, line in touched.items():
-            place_lines[p].append(line)
+        return style.fire(plan, t, list(extra) + style.after_fire(plan, t))
 
     # --- 0. pulses of the previous scan ----------------------------------------
     if plan.fault_index:
-        out.comment("0. FAULT flags are TRUE for one scan only")
-        with out.block("IF PN_FAULT_PENDING THEN"):
-            out("PN_FAULT_PENDING := FALSE;")
-            if len(plan.fault_index) == 1:  # matiec (6bb2c33) runs a FOR k := 1 TO 1 loop zero times
-                out("FAULT[1] := FALSE;")
-            else:
-                with out.block(f"FOR PN_K := 1 TO {len(plan.fault_index)} DO", "END_FOR;"):
-                    out("FAULT[PN_K] := FALSE;")
+        yield Comment("0. FAULT flags are TRUE for one scan only")
+        n = len(plan.fault_index)
+        clear = [Assign("FAULT[1]", FALSE)] if n == 1 else \
+            [For("PN_K", 1, n, [Assign("FAULT[PN_K]", FALSE)])]  # matiec (6bb2c33) runs FOR k := 1 TO 1 zero times
+        yield if_("PN_FAULT_PENDING", [Assign("PN_FAULT_PENDING", FALSE), *clear])
 
     # --- 1. events: change detection of every BOOL the net reads -----------------
     watched = [s for s in range(len(plan.sources)) if plan.on_rise.get(s) or plan.on_fall.get(s)]
     if watched:
-        out.comment("1. events: a changed signal, guard or switch marks the transitions it may fire")
+        yield Comment("1. events: a changed signal, guard or switch marks the transitions it may fire")
     for start in range(0, len(watched), GROUP_SIZE):
         chunk = watched[start:start + GROUP_SIZE]
         cond = " OR ".join(f"({plan.sources[s].expr} <> PN_MEM[{mapping['_mem'][s]}])" for s in chunk)
-        with out.block(f"IF {cond} THEN"):
-            for s in chunk:
-                src = plan.sources[s]
-                mem = f"PN_MEM[{mapping['_mem'][s]}]"
-                with out.block(f"IF {src.expr} <> {mem} THEN"):
-                    out(f"{mem} := {src.expr};")
-                    for condition, targets in ((src.expr, plan.on_rise.get(s)),
-                                               (f"NOT {src.expr}", plan.on_fall.get(s))):
-                        if targets:  # the transitions this edge may fire or release
-                            with out.block(f"IF {condition} THEN"):
-                                style.mark(plan, targets, out)
+        yield if_(cond, list(_event_changes(plan, style, mapping, chunk)))
 
     # --- 2..4. the three phases ----------------------------------------------------
     headings = {"U": "2. uncontrollable phase: triggered and enabled fires; a rising edge that "
@@ -142,96 +85,101 @@ def write_scan(plan: NetPlan, style, out: Lines, mapping: dict) -> None:
         groups = plan.groups(phase)
         if not groups:
             continue
-        out.comment(headings[phase])
-        with out.block(f"IF {any_flag(phase)} THEN"):
-            out(f"{any_flag(phase)} := FALSE;")
-            for g, members in enumerate(groups, start=1):
-                with out.block(f"IF {group_flag(phase, g)} THEN"):
-                    out(f"{group_flag(phase, g)} := FALSE;")
-                    for t in members:
-                        out.comment(plan.arcs_comment(t))
-                        write_transition(plan, style, out, t, phase, g, transition_lines[t], fired)
+        yield Comment(headings[phase])
+        yield if_(any_flag(phase), _phase(plan, style, phase, groups, fired))
 
     # --- 5. event-based FB calls ------------------------------------------------------
     calls = [i for i in plan.instances if i.call != "never"]
     if calls:
-        out.comment("5. FB calls: a service FB runs when one of its requests is TRUE or a service is running")
+        yield Comment("5. FB calls: a service FB runs when one of its requests is TRUE or a service is running")
     for inst in calls:
+        tag = (("instance", inst.original),)
         if inst.standard is not None:
-            mapping["instances"][inst.original]["line"] = write_standard_call(inst, out)
+            yield from standard_call(inst, tag)
             continue
         pins: dict[str, list] = {}
         for pin, req in inst.requests:
             pins.setdefault(pin, []).append(req)
-        args = ", ".join(f"{pin} := {' OR '.join(reqs)}" for pin, reqs in pins.items())
-        call = f"{inst.name}({args});"
-        line_info = mapping["instances"][inst.original]
+        call = Call(inst.name, [(pin, " OR ".join(reqs)) for pin, reqs in pins.items()], element=tag)
         if inst.call == "always" or not inst.requests:
-            line_info["line"] = out(call)
+            yield call
             continue
         terms = list(dict.fromkeys(r for _p, r in inst.requests))
         if inst.has_nservices:
             terms.append(f"({inst.name}.NSERVICES > 0)")
-        with out.block(f"IF {' OR '.join(terms)} THEN"):
-            line_info["line"] = out(call)
+        yield if_(" OR ".join(terms), [call])
 
 
-def write_transition(plan: NetPlan, style, out: Lines, t: int, phase: str, g: int, entry: dict, fired) -> None:
-    """Evaluate one candidate transition of its phase; ``entry`` records the lines."""
+def _event_changes(plan: NetPlan, style, mapping: dict, chunk):
+    for s in chunk:
+        src = plan.sources[s]
+        mem = f"PN_MEM[{mapping['_mem'][s]}]"
+        body = [Assign(mem, src.expr)]
+        for condition, targets in ((src.expr, plan.on_rise.get(s)), (f"NOT {src.expr}", plan.on_fall.get(s))):
+            if targets:  # the transitions this edge may fire or release
+                body.append(if_(condition, style.mark(plan, targets)))
+        yield if_(f"{src.expr} <> {mem}", body)
+
+
+def _phase(plan: NetPlan, style, phase: str, groups, fired):
+    yield Assign(any_flag(phase), FALSE)
+    for g, members in enumerate(groups, start=1):
+        yield if_(group_flag(phase, g), _group(plan, style, phase, g, members, fired))
+
+
+def _group(plan: NetPlan, style, phase: str, g: int, members, fired):
+    yield Assign(group_flag(phase, g), FALSE)
+    for t in members:
+        yield Comment(plan.arcs_comment(t))
+        yield transition_statement(plan, style, t, phase, g, fired)
+
+
+def transition_statement(plan: NetPlan, style, t: int, phase: str, g: int, fired):
+    """Evaluate one candidate transition of its phase (tagged evaluate, fire, fault)."""
     tr = plan.net.transitions[t]
     cand = style.candidate(plan, t)
+    evaluate = (("evaluate", t),)
     if tr.kind == TIMED:
         k = plan.timer_index[t]
         pt = format_duration(tr.delay_ms)
         timer = style.timer(plan, k)
-        with out.block(f"IF {cand} OR PN_TIMING[{k}] THEN") as entry["evaluate"]:
-            out(f"{cand} := FALSE;")
-            out(f"PN_TIMING[{k}] := {style.enabled(plan, t)};")
-            out(f"{timer}(IN := PN_TIMING[{k}], PT := {pt});")
-            with out.block(f"IF {timer}.Q THEN"):
-                out(f"{timer}(IN := FALSE, PT := {pt});")
-                out(f"PN_TIMING[{k}] := FALSE;")
-                fired(t)
-            with out.block(f"IF PN_TIMING[{k}] THEN"):  # still running: evaluate again next scan
-                out(f"{group_flag(phase, g)} := TRUE;")
-                out(f"{any_flag(phase)} := TRUE;")
-        return
-    with out.block(f"IF {cand} THEN") as entry["evaluate"]:
-        out(f"{cand} := FALSE;")
-        if tr.kind == UNCONTROLLABLE and tr.edge == RISING:
-            with out.block(f"IF {style.enabled(plan, t)} THEN"):
-                fired(t)
-                out.otherwise()
-                entry["fault"] = out(f"FAULT[{plan.fault_index[t]}] := TRUE;")
-                out("FAULT_COUNT := FAULT_COUNT + 1;")
-                out("PN_FAULT_PENDING := TRUE;")
-        elif tr.kind == UNCONTROLLABLE:  # level
-            sig = plan.sources[plan.signal_source[t]].expr
-            with out.block(f"IF {sig} AND {style.enabled(plan, t)} THEN"):
-                fired(t)
-        else:  # controllable
-            req = plan.requests[t]
-            out(f"{req} := FALSE;")
-            cond = style.enabled(plan, t)
-            if t in plan.guard_source:
-                cond = f"{plan.sources[plan.guard_source[t]].expr} AND {cond}"
-            with out.block(f"IF {cond} THEN"):
-                fired(t, extra=[f"{req} := TRUE;"])
+        timing = f"PN_TIMING[{k}]"
+        return if_(f"{cand} OR {timing}", [
+            Assign(cand, FALSE),
+            Assign(timing, style.enabled(plan, t)),
+            Call(timer, [("IN", timing), ("PT", pt)]),
+            if_(f"{timer}.Q", [Call(timer, [("IN", FALSE), ("PT", pt)]), Assign(timing, FALSE), *fired(t)]),
+            # still running: evaluate again next scan
+            if_(timing, [Assign(group_flag(phase, g), TRUE), Assign(any_flag(phase), TRUE)]),
+        ], element=evaluate)
+    if tr.kind == UNCONTROLLABLE and tr.edge == RISING:
+        body = [if_(style.enabled(plan, t), fired(t), orelse=[
+            Assign(f"FAULT[{plan.fault_index[t]}]", TRUE, element=(("fault", t),)),
+            Assign("FAULT_COUNT", "FAULT_COUNT + 1"),
+            Assign("PN_FAULT_PENDING", TRUE)])]
+    elif tr.kind == UNCONTROLLABLE:  # level
+        sig = plan.sources[plan.signal_source[t]].expr
+        body = [if_(f"{sig} AND {style.enabled(plan, t)}", fired(t))]
+    else:  # controllable
+        req = plan.requests[t]
+        cond = style.enabled(plan, t)
+        if t in plan.guard_source:
+            cond = f"{plan.sources[plan.guard_source[t]].expr} AND {cond}"
+        body = [Assign(req, FALSE), if_(cond, fired(t, extra=[Assign(req, TRUE)]))]
+    return if_(cand, [Assign(cand, FALSE), *body], element=evaluate)
 
 
-def write_pointer_bindings(plan: NetPlan, instances, out: Lines) -> None:
+def pointer_bindings(plan: NetPlan, instances) -> list:
     """Pointer bindings as assignments at the top of every scan: the same value each
     time, so an online change that moves an instance cannot leave a pointer stale
     (an initialiser runs only once)."""
-    lines = [f"{inst.name}.{pin} := {value};" for inst in instances for pin, value in inst.bindings
-             if pin in inst.pointers]
-    if not lines:
-        return
+    statements = [Assign(f"{inst.name}.{pin}", value) for inst in instances for pin, value in inst.bindings
+                  if pin in inst.pointers]
+    if not statements:
+        return []
     why = "portable compilers lack reference initialisers" if plan.pointers_in_body else \
         "an online change may move an instance"
-    out.comment(f"pointer bindings of the FB instances, every scan ({why})")
-    for line in lines:
-        out(line)
+    return [Comment(f"pointer bindings of the FB instances, every scan ({why})"), *statements]
 
 
 def timer_element(k: int) -> str:
@@ -272,18 +220,19 @@ def run_length(values) -> str:
 
 def mark_statements(plan: NetPlan, targets, flag) -> list:
     """Statements that set the candidate flags of ``targets`` plus their group and phase flags."""
-    lines = []
+    statements = []
     groups, phases = [], []
     for t in dict.fromkeys(targets):
-        lines.append(f"{flag(t)} := TRUE;")
+        statements.append(Assign(flag(t), TRUE))
         phase, g = plan.group_of[t]
         if (phase, g) not in groups:
             groups.append((phase, g))
         if phase not in phases:
             phases.append(phase)
-    lines += [f"{group_flag(p, g)} := TRUE;" for p, g in groups]
-    lines += [f"{any_flag(p)} := TRUE;" for p in phases]
-    return lines
+    statements += [Assign(group_flag(p, g), TRUE) for p, g in groups]
+    statements += [Assign(any_flag(p), TRUE) for p in phases]
+    return statements
 
 
-__all__ = ["Lines", "write_scan", "write_pointer_bindings", "timer_array", "timer_element", "flag_declarations", "run_length", "mark_statements", "PHASE_NAMES"]
+__all__ = ["Lines", "scan_statements", "line_recorder", "pointer_bindings", "timer_array", "timer_element",
+           "flag_declarations", "run_length", "mark_statements", "PHASE_NAMES"]

@@ -19,6 +19,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from pn2plc.codegen.statements import Assign, Call, if_
+
 
 @dataclass(frozen=True)
 class StandardPin:
@@ -72,11 +74,13 @@ STANDARD_FBS = {fb.name: fb for fb in (
 )}
 
 
-def write_standard_call(inst, out) -> int:
-    """Phase 5 for one standard FB instance (an InstancePlan); returns the line of its call.
+def standard_call(inst, element=None) -> list:
+    """Phase 5 for one standard FB instance (an InstancePlan), as statements; ``element``
+    tags the call itself.
 
-    ``out`` is the scan's line writer. Held pins are ``PN_HOLD[k]``: set by a request,
-    kept until an output the net reads is TRUE (read before the call, as the net read it)."""
+    Held pins are ``PN_HOLD[k]``: set by a request, kept until an output the net reads is
+    TRUE (read before the call, as the net read it)."""
+    statements = []
     reqs: dict[str, list] = {}
     for pin, req in inst.requests:
         reqs.setdefault(pin, []).append(req)
@@ -85,14 +89,15 @@ def write_standard_call(inst, out) -> int:
     release = " OR ".join(inst.releases)
     for pin, k in inst.holds:
         keep = f"PN_HOLD[{k}] AND NOT ({release})" if release else f"PN_HOLD[{k}]"
-        out(f"PN_HOLD[{k}] := {fired[pin]} OR ({keep});")
+        statements.append(Assign(f"PN_HOLD[{k}]", f"{fired[pin]} OR ({keep})"))
     value = {pin: f"PN_HOLD[{held[pin]}]" if pin in held else fired[pin] for pin in reqs}
     if reqs:
         # a request is a rising edge of its own: the pin it drives is FALSE for one call first
-        restart = ", ".join(f"{pin} := FALSE" for pin in reqs)
-        with out.block(f"IF {' OR '.join(dict.fromkeys(r for _p, r in inst.requests))} THEN"):
-            out(f"{inst.name}({restart});")
-    return out(f"{inst.name}({', '.join(f'{pin} := {v}' for pin, v in value.items())});")
+        restart = [(pin, "FALSE") for pin in reqs]
+        statements.append(if_(" OR ".join(dict.fromkeys(r for _p, r in inst.requests)),
+                              [Call(inst.name, restart)]))
+    statements.append(Call(inst.name, list(value.items()), element=element))
+    return statements
 
 
 def standard_fb(type_name) -> StandardFb | None:
@@ -100,4 +105,4 @@ def standard_fb(type_name) -> StandardFb | None:
     return STANDARD_FBS.get(type_name.upper()) if isinstance(type_name, str) else None
 
 
-__all__ = ["STANDARD_FBS", "StandardFb", "StandardPin", "standard_fb", "write_standard_call"]
+__all__ = ["STANDARD_FBS", "StandardFb", "StandardPin", "standard_fb", "standard_call"]

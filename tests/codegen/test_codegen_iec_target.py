@@ -196,3 +196,22 @@ def test_iec2c_compiles_random_nets(tmp_path_factory, case):
     net, _rows = case
     compile_with_matiec(generate(without_pointers(net), target="iec", style="flat", bounds="auto"),
                         tmp_path_factory.mktemp("iec"))
+
+
+def arcless_event_net():
+    """A rising event that changes no marking: its THEN branch would be empty."""
+    from pn2plc.model import PetriNet, Place, Transition
+
+    return PetriNet("arcless", [Place("p", 1)],
+                    [Transition("t", kind="uncontrollable", signal="U", pre={}, post={}),
+                     Transition("c", pre={"p": 1}, post={"p": 1})])
+
+
+def test_an_empty_then_branch_is_written_with_the_condition_negated(tmp_path):
+    net = arcless_event_net()
+    project = generate(net, target="iec", style="flat")
+    text = the_file(project)
+    assert "IF NOT (TRUE) THEN" in text and not re.search(r"THEN\s*ELSE", text)
+    check_structure(project)
+    assert compare(net, project, [{"U": k % 3 == 0} for k in range(30)]) is None
+    compile_with_matiec(project, tmp_path)

@@ -35,6 +35,15 @@ class Target:
     reserved: ClassVar[tuple] = ()  # project-scope names the output declares besides the POUs
 
     @classmethod
+    def printer(cls):
+        """How statements are written: pn2plc.codegen.printer.StPrinter, or a subclass that
+        overrides the methods of the nodes whose syntax differs (imported here, so that
+        reading the registry stays cheap)."""
+        from pn2plc.codegen.printer import StPrinter
+
+        return StPrinter
+
+    @classmethod
     def styles(cls) -> tuple:
         return (OOP, FLAT) if cls.oop else (FLAT,)
 

@@ -13,7 +13,8 @@ Beremiz and OpenPLC) accepts, in this order (the README describes it):
    ``TASK PN_TASK(INTERVAL := <--dt>, PRIORITY := 0)`` and the program instance
    ``PN_PROGRAM`` (matiec names it ``PN_RESOURCE__PN_PROGRAM`` in C).
 
-Standard FBs (TON, CTU ...) are the compiler's own. Pointer bindings are refused:
+Standard FBs (TON, CTU ...) are the compiler's own. Statements print as on the
+other targets except an IF with an empty THEN branch (:class:`IecPrinter`). Pointer bindings are refused:
 matiec's C generator crashes on ``REF()`` of an FB instance (checked with the
 2024-10 snapshot), and ed. 2 has no pointers.
 """
@@ -22,8 +23,24 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from pn2plc.codegen.printer import StPrinter
+from pn2plc.codegen.statements import Here, If
 from pn2plc.codegen.targets.base import CONFIGURATION_NAMES, Target, configuration_of, register
 from pn2plc.errors import Pn2plcError
+
+
+class IecPrinter(StPrinter):
+    """ed. 2's grammar (matiec) wants a statement after THEN: an IF whose THEN branch
+    prints nothing (a rising-edge firing that changes no marking) is written with the
+    condition negated, ``IF NOT (c) THEN <else> END_IF;``."""
+
+    def if_(self, node: If) -> int:
+        (condition, body), *more = node.branches
+        if not more and node.orelse is not None and isinstance(body, (list, tuple)) \
+                and all(isinstance(statement, Here) for statement in body):
+            return super().if_(If(((f"NOT ({condition})", [*body, *node.orelse]),)))
+        return super().if_(node)
+
 
 
 @register
@@ -40,6 +57,10 @@ class Iec(Target):
     container = "st-file"
     configuration = True
     reserved = tuple(CONFIGURATION_NAMES.values())
+
+    @classmethod
+    def printer(cls):
+        return IecPrinter
 
     @classmethod
     def check_plan(cls, plan) -> None:

@@ -21,20 +21,24 @@ methods:
     return: DINT
     comment: Drive to UP's level, take the SU, drive to DOWN's level - LENGTH plus PITCH per level travelled.
     inputs: [{name: UP, type: INT}, {name: DOWN, type: INT}]
-    locals: [{name: LUP, type: INT}, {name: LDOWN, type: INT}]
+    locals: [{name: CAR, type: INT}, {name: LUP, type: INT}, {name: LDOWN, type: INT}]
     body: |
-      LUP := CAR_LEVEL;
-      LDOWN := CAR_LEVEL;
+      CAR := THIS^.AT_LEVEL; (* between two levels: the last one the car passed *)
+      LUP := CAR;
+      LDOWN := CAR;
       IF UP <> 0 THEN
         LUP := LOCMAP^.Level(UP);
       END_IF;
       IF DOWN <> 0 THEN
         LDOWN := LOCMAP^.Level(DOWN);
       END_IF;
-      Cost := LENGTH + PITCH * (ABS(CAR_LEVEL - LUP) + ABS(LUP - LDOWN));
+      Cost := LENGTH + PITCH * (ABS(CAR - LUP) + ABS(LUP - LDOWN));
   - name: Traditional
     comment: As a conveyor whose belt only runs at the right level; the car drives to the feeder, then to the next node.
     body: |
+      IF CAR_LEVEL <> 0 THEN
+        LAST_LEVEL := CAR_LEVEL;
+      END_IF;
       CAR_TARGET := CAR_LEVEL;
       IF RESERVED AND FEEDER <> 0 THEN
         CAR_TARGET := FEEDER^.AT_LEVEL;
@@ -62,12 +66,20 @@ methods:
 properties:
   - name: AT_LEVEL
     type: INT
-    comment: The level the car is at.
-    get: AT_LEVEL := CAR_LEVEL;
+    comment: The level the car is at; between two levels the last one it passed (its layout LEVEL before any).
+    get: |
+      IF CAR_LEVEL <> 0 THEN
+        AT_LEVEL := CAR_LEVEL;
+      ELSIF LAST_LEVEL <> 0 THEN
+        AT_LEVEL := LAST_LEVEL;
+      ELSE
+        AT_LEVEL := LEVEL;
+      END_IF;
 locals:
   - {name: JOINED, type: BOOL}
   - {name: STARTED, type: BOOL}
   - {name: CAR_TARGET, type: INT}
+  - {name: LAST_LEVEL, type: INT, comment: the last level the car was at (0 before the first scan)}
   - {name: GOING_UP, type: BOOL}
   - {name: GOING_DOWN, type: BOOL}
 init:

@@ -96,3 +96,17 @@ def test_a_candidate_given_twice_gets_one_storage_request():
     got = [tuple(by_id[i] for i in path) for path, _length in found["paths"]]
     assert len(got) == len(set(got)) == len(oracle.feasible_paths(layout, "A1", once, scenario["out_of_order"],
                                                                   scenario["elevators"]))
+
+
+def test_an_elevator_between_levels_costs_from_the_last_level_it_passed():
+    layout = load_layout(LAYOUT)
+    scenario = layout.scenarios["thesis"]
+    by_id = {n.id: n.name for n in layout.nodes}
+    rt = bench.runtime({n.name: FB_TYPES[n.type] for n in layout.nodes})
+    bench.configure(rt, layout, {n.name: n.name for n in layout.nodes}, **scenario)  # BL's car at level 2
+    rt.write("BL.CAR_LEVEL", 0)  # the car leaves level 2: its encoder reads no level
+    rt.write("AL.CAR_LEVEL", 0)
+    found = bench.search(rt, "A1")
+    got = {tuple(by_id[i] for i in path): length for path, length in found["paths"]}
+    assert got == oracle.feasible_paths(layout, "A1", scenario["candidates"], scenario["out_of_order"],
+                                        scenario["elevators"])

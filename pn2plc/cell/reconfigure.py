@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import csv
 import io
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from pn2plc.analysis.budget import MemoryBudget
@@ -34,11 +34,41 @@ class Replacement:
     invariants_complete: bool
     reachable: bool | None  # None: not checked, or the state space did not fit
     note: str
+    violated_text: list = field(default_factory=list)  # each violated invariant in the cell's words
 
     def to_dict(self) -> dict:
         return {"marking": {p: n for p, n in self.marking.items() if n}, "moved": [list(m) for m in self.moved],
                 "invariants_hold": self.invariants_hold, "violated_invariants": self.violated,
+                "violated_text": self.violated_text,
                 "invariants_complete": self.invariants_complete, "reachable": self.reachable, "note": self.note}
+
+
+def invariant_text(y: dict, now: int, initial: int, places: dict) -> str:
+    """``Watcher.wtc1: idle + moving = 2, initially 1``: the places grouped by block instance."""
+    groups: dict[str, list] = {}
+    for place, weight in sorted(y.items()):
+        info = places.get(place)
+        owner = f"{info['block']}.{info['instance']}" if info else ""
+        short = place[len(owner) + 1:] if owner and place.startswith(owner + ".") else place
+        groups.setdefault(owner, []).append(short if weight == 1 else f"{weight}*{short}")
+    terms = "; ".join(f"{owner}: {' + '.join(t)}" if owner else " + ".join(t) for owner, t in groups.items())
+    return f"{terms} = {now}, initially {initial}"
+
+
+def check_complete(built: BuiltCell, marking: dict, source: str | None = None) -> None:
+    """Every block instance has a token somewhere; else the marking file left places out."""
+    marked = {(info["block"], info["instance"]) for p, info in built.unfolding.cell_map["places"].items()
+              if marking.get(p)}
+    initial = {p.name for p in built.net.places if p.marking}
+    missing = []
+    for block, instances in built.cell.instances.items():
+        for instance in instances:
+            if (block, instance) not in marked:
+                missing += sorted(p for p, info in built.unfolding.cell_map["places"].items()
+                                  if info["block"] == block and info["instance"] == instance and p in initial)
+    if missing:
+        raise Pn2plcError(f"incomplete marking: {', '.join(missing)} (no token in any place of "
+                          f"{', '.join(dict.fromkeys(p.rsplit('.', 1)[0] for p in missing))})", file=source)
 
 
 def read_marking(path, net) -> dict:
@@ -75,7 +105,8 @@ def read_marking(path, net) -> dict:
 
 def replace_instance(built: BuiltCell, marking: dict, broken: str, replacement: str, *,
                      check_reachable: bool = True, max_states: int = 1_000_000,
-                     budget: MemoryBudget | None = None) -> Replacement:
+                     budget: MemoryBudget | None = None, source: str | None = None) -> Replacement:
+    """``source``: the marking file, named in an incomplete-marking error."""
     cell = built.cell
     owner = {i: block for block, names in cell.instances.items() for i in names}
     for name in (broken, replacement):
@@ -86,6 +117,7 @@ def replace_instance(built: BuiltCell, marking: dict, broken: str, replacement: 
                           f"a replacement must be of the same resource")
     if broken == replacement:
         raise Pn2plcError("the replacement is the broken instance itself")
+    check_complete(built, marking, source)
     resource = cell.resource(owner[broken])
     order = {name: k for k, name in enumerate(cell.instances[resource.name])}
     places = built.unfolding.place_of  # (block, key, colour) -> name
@@ -122,8 +154,12 @@ def replace_instance(built: BuiltCell, marking: dict, broken: str, replacement: 
             moved.append((place, target, tokens))
     invariants = p_invariants(built.net)
     m0 = {p.name: p.marking for p in built.net.places}
-    violated = [dict(y) for y in invariants.vectors
-                if sum(w * new[p] for p, w in y.items()) != sum(w * m0[p] for p, w in y.items())]
+    violated, violated_text = [], []
+    for y in invariants.vectors:
+        now, then = sum(w * new[p] for p, w in y.items()), sum(w * m0[p] for p, w in y.items())
+        if now != then:
+            violated.append(dict(y))
+            violated_text.append(invariant_text(y, now, then, built.unfolding.cell_map["places"]))
     reachable = None
     if check_reachable:
         result = explore(built.net, max_states=max_states, budget=budget, check_unbounded=False)
@@ -136,4 +172,5 @@ def replace_instance(built: BuiltCell, marking: dict, broken: str, replacement: 
             f"of service" + (f"; set the continuous state of {replacement} to the restart state (its "
                               f"continuous mode and x)" if resource.continuous is not None else ""))
     return Replacement(marking=new, moved=moved, invariants_hold=not violated, violated=violated,
-                       invariants_complete=invariants.complete, reachable=reachable, note=note)
+                       invariants_complete=invariants.complete, reachable=reachable, note=note,
+                       violated_text=violated_text)

@@ -229,6 +229,9 @@ def run_supervise(args) -> int:
     return 0
 
 
+SHOWN_INVARIANTS = 5
+
+
 def run_replace(args) -> int:
     from pn2plc.atomic import write_text
     from pn2plc.cell.reconfigure import read_marking, replace_instance
@@ -236,7 +239,7 @@ def run_replace(args) -> int:
     built = _built(args.cell)
     marking = read_marking(args.marking, built.net)
     result = replace_instance(built, marking, args.broken, args.by, max_states=max(args.max_states, 1),
-                              budget=memory_budget(args))
+                              budget=memory_budget(args), source=args.marking)
     if args.output:
         write_text(args.output, "".join(f"{json.dumps(p)}: {n}\n" for p, n in result.marking.items() if n))
     if args.json:
@@ -246,6 +249,10 @@ def run_replace(args) -> int:
             out(f"{source} -> {target}" + (f" ({tokens} tokens)" if tokens != 1 else ""))
         out("P-invariants: " + ("hold" if result.invariants_hold else f"{len(result.violated)} violated")
             + ("" if result.invariants_complete else " (the invariant list is incomplete)"))
+        for text in result.violated_text[:SHOWN_INVARIANTS]:
+            out(f"  {text}")
+        if len(result.violated_text) > SHOWN_INVARIANTS:
+            out(f"  ... and {len(result.violated_text) - SHOWN_INVARIANTS} more (--json lists them all)")
         out("reachable: " + {True: "yes", False: "no", None: "not decided (state space too large)"}[result.reachable])
         out(result.note)
     return 0 if result.invariants_hold and result.reachable is not False else 3

@@ -84,3 +84,45 @@ def test_marking_from_a_trace_last_row(tmp_path, capsys):
     assert document["invariants_hold"] and document["reachable"] is True
     # the requests fired as soon as enabled: Drilling holds wtc1, now wtc2
     assert any(place.startswith("Drilling.drl1.") and place.endswith(".wtc2") for place in document["marking"])
+
+
+def test_violated_invariants_are_listed_in_the_cells_words(tmp_path, capsys):
+    source = tmp_path / "cell.yaml"
+    source.write_text(TWO_WATCHERS)
+    marking = tmp_path / "m.yaml"
+    # two Drilling tokens and the broken watcher in two states of one part: token counts change
+    marking.write_text("Drilling.drl1.ready: 2\nWatcher.wtc1.idle: 1\nWatcher.wtc1.moving: 1\nWatcher.wtc1.stopped: 1\n"
+                       "Watcher.wtc2.idle: 1\nWatcher.wtc2.stopped: 1\nWorker.wrk1.idle: 1\nWorker.wrk1.stopped: 1\n")
+    args = ["cell", "replace", str(source), "--marking", str(marking), "--broken", "wtc1", "--by", "wtc2"]
+    assert main(args + ["--json"]) == 3
+    document = json.loads(capsys.readouterr().out)
+    violated, texts = document["violated_invariants"], document["violated_text"]
+    assert violated and len(texts) == len(violated)
+    built = build_cell(parse_cell_yaml(TWO_WATCHERS, "two.yaml"))
+    new = {p: document["marking"].get(p, 0) for p in built.net.place_names}
+    initial = {p.name: p.marking for p in built.net.places}
+    for y, text in zip(violated, texts):
+        now, then = sum(w * new[p] for p, w in y.items()), sum(w * initial[p] for p, w in y.items())
+        assert now != then and text.endswith(f"= {now}, initially {then}")
+        for place in y:  # every place, spelled after its block instance
+            block, instance, rest = place.split(".", 2)
+            assert f"{block}.{instance}:" in text and rest in text
+    assert any(t.startswith("Watcher.wtc2: ") for t in texts)
+    assert main(args) == 3
+    printed = capsys.readouterr().out
+    assert f"P-invariants: {len(violated)} violated" in printed
+    assert all(f"  {t}" in printed for t in texts[:5])
+
+
+def test_a_marking_without_the_replacements_places_is_incomplete(tmp_path, capsys):
+    source = tmp_path / "cell.yaml"
+    source.write_text(TWO_WATCHERS)
+    marking = tmp_path / "m.yaml"
+    marking.write_text("Drilling.drl1.ready: 1\nWatcher.wtc1.idle: 1\nWatcher.wtc1.stopped: 1\n"
+                       "Worker.wrk1.idle: 1\nWorker.wrk1.stopped: 1\n")
+    out = tmp_path / "new.yaml"
+    assert main(["cell", "replace", str(source), "--marking", str(marking), "--broken", "wtc1", "--by", "wtc2",
+                 "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert f"{marking}: incomplete marking: Watcher.wtc2.idle, Watcher.wtc2.stopped" in err
+    assert "not free" not in err and "Traceback" not in err and not out.exists()

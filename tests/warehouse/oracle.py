@@ -93,7 +93,42 @@ def message_count(layout, entry, candidates, out_of_order=()) -> int:
     return count
 
 
-def message_bound(nodes: int, candidates: int, fan_in: int = 6) -> int:
-    """The worst case the README states: each of the candidates' requests, then every message spawns
-    at most fan_in others per hop, over at most nodes - 1 hops."""
-    return candidates * sum(fan_in ** k for k in range(nodes))
+def messages_received(layout, entry, candidates, out_of_order=()) -> tuple:
+    """({node: messages it receives in the search}, most nodes a message visits, itself included).
+
+    The same messages as :func:`message_count`: a request visits its candidate, an answer the
+    nodes of its path and the one it is sent to."""
+    down = set(out_of_order)
+    preds = {n.name: [a for a, b in layout.arcs if b == n.name] for n in layout.nodes}
+    received = {n.name: 0 for n in layout.nodes}
+    longest = 0
+
+    def extend(path):
+        nonlocal longest
+        for up in preds[path[-1]]:
+            if up in path:
+                continue
+            received[up] += 1
+            longest = max(longest, len(path) + 1)
+            if up != entry and up not in down:
+                extend(path + [up])
+
+    for c in candidates:
+        if c == entry:
+            continue
+        received[c] += 1
+        longest = max(longest, 1)
+        if c not in down:
+            extend([c])
+    return received, longest
+
+
+def scan_bound(layout, entry, candidates, out_of_order=()) -> int:
+    """Scans a search can take at most, one hop per scan with FIFO mailboxes.
+
+    The last message handled visits at most ``longest`` distinct nodes; at each node v it waits
+    one scan (it was posted in an earlier one) plus one scan per message ahead of it in v's
+    mailbox, at most received(v) - 1 of them. So the search ends within 1 + the sum of the
+    ``longest`` largest received(v) scans of its storage requests."""
+    received, longest = messages_received(layout, entry, candidates, out_of_order)
+    return 1 + sum(sorted(received.values(), reverse=True)[:longest])

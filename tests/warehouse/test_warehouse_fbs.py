@@ -1,6 +1,6 @@
 """The warehouse FBs used directly (no layout file): joining the map, long chains, one hop per scan."""
 
-from tests.warehouse import bench
+from tests.warehouse import bench, oracle
 
 from pn2plc.sim.warehouse_layout import FB_TYPES, Layout, Node
 
@@ -63,4 +63,4 @@ def test_a_message_moves_one_hop_per_scan():
     for n, rising in ((2, False), (5, True), (8, False), (8, True)):
         _rt, found = search_chain(n, rising)
         assert found["complete"] and found["messages"] == n and len(found["paths"]) == 1
-        assert found["scans"] == n + 1
+        assert found["scans"] == n + 1 == oracle.scan_bound(chain(n, rising), "N1", [f"N{n}"])  # the bound is tight

@@ -48,10 +48,9 @@ def test_thesis_layout_message_count_and_scans_within_the_bound():
     layout, scenario, found = thesis_run()
     exact = oracle.message_count(layout, "A1", scenario["candidates"], scenario["out_of_order"])
     assert found["messages"] == exact
-    assert exact <= oracle.message_bound(len(layout.nodes), len(scenario["candidates"]))
-    # every scan in which messages are in flight takes at least one out of a mailbox
-    assert found["scans"] <= exact + 2
-    assert found["scans"] == 32  # one hop per scan, with the mailbox queues of this layout
+    assert exact == 296
+    bound = oracle.scan_bound(layout, "A1", scenario["candidates"], scenario["out_of_order"])
+    assert found["scans"] == 32 <= bound == 216  # one hop per scan, with the mailbox queues of this layout
 
 
 def test_out_of_order_nodes_drop_requests_and_paths():

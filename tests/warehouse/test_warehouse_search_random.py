@@ -74,7 +74,8 @@ def test_random_layouts_give_the_networkx_paths(case):
     got = {tuple(by_id[i] for i in path): length for path, length in found["paths"]}
     assert len(got) == len(found["paths"])  # no path reported twice
     messages = oracle.message_count(layout, "N1", candidates, out_of_order)
-    assert found["messages"] <= messages <= oracle.message_bound(len(layout.nodes), len(candidates))
+    assert found["messages"] <= messages
+    assert found["scans"] <= oracle.scan_bound(layout, "N1", candidates, out_of_order)
     event("no path" if not expected else "1-9 paths" if len(expected) < 10 else "10+ paths")
     event(f"{len(layout.nodes)} nodes")
     event("complete" if found["complete"] else "beyond capacity")
@@ -82,7 +83,6 @@ def test_random_layouts_give_the_networkx_paths(case):
     if found["complete"]:
         assert got == expected
         assert found["messages"] == messages
-        assert found["scans"] <= messages + 2
         best = oracle.shortest(expected, ids)
         assert found["best"] == (tuple(ids[n] for n in best) if best else ())
         if best:

@@ -78,11 +78,11 @@ def unfold(model: ColouredModel) -> Unfolding:
                 label = f"{merged.source}_{merged.target}.r{merged.row + 1}.elapsed"
             base = f"{merged.block}.{instance}.{label}"
             if len(occurrence.colour) > 1:
-                base += held_suffix(occurrence.colour[1])
+                # held and newly involved instances in one order, by resource name, as in place names
                 held = dict(occurrence.colour[1])
-                for resource, subset in occurrence.instances.items():
-                    if resource not in held and ambiguous(resource, subset):
-                        base += f".{'&'.join(subset)}"
+                involved = held | {r: subset for r, subset in occurrence.instances.items()
+                                   if r not in held and ambiguous(r, subset)}
+                base += held_suffix(sorted(involved.items()))
             via = "_".join(cell.resource(mv.resource).rows[mv.row].source for mv in occurrence.moves)
             tests = "_".join(place_of[p].rsplit(".", 1)[-1] for p in occurrence.reads)
             tested = f".if_{tests}" if tests else ""

@@ -158,3 +158,21 @@ def test_pruned_supervised_cell_is_live_and_reversible(tmp_path, capsys):
     assert main(["analyze", str(net), "--json"]) == 0
     analysis = json.loads(capsys.readouterr().out)
     assert analysis["deadlocks"] == 0 and analysis["live"] is True and analysis["reversible"] is True
+
+
+def test_instances_in_place_and_transition_names_come_in_one_order():
+    """Held and newly involved instances are spelled by resource name, in place and transition names."""
+    from cell.cell_texts import TWO_JOBS_NO_RESTART
+
+    text = TWO_JOBS_NO_RESTART.replace("{Robot: [r1], Machine: [m1],", "{Robot: [r1, r2], Machine: [m1, m2],")
+    built = build_cell(parse_cell_yaml(text, "two_jobs.yaml"))
+    resource_of = {i: r for r in ("Robot", "Machine") for i in built.cell.instances[r]}
+    names = [p.name for p in built.net.places] + [t.name for t in built.net.transitions]
+    spelled = 0
+    for name in names:
+        parts = [part for part in name.split(".")[2:] if part in resource_of]
+        if len(parts) > 1:
+            spelled += 1
+            assert [resource_of[p] for p in parts] == sorted(resource_of[p] for p in parts), name
+    assert spelled
+    assert "JobA.a1.get_machine.m2.r1" in names and "JobA.a1.has_both.m2.r1" in names

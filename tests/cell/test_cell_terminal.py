@@ -2,6 +2,8 @@
 
 import json
 
+import pytest
+
 from cell.cell_texts import TWO_JOBS_NO_RESTART
 from pn2plc.analysis.reachability import explore
 from pn2plc.cell import parse_cell_yaml
@@ -9,8 +11,6 @@ from pn2plc.cell.build import build_cell
 from pn2plc.cell.deadlocks import find_deadlocks, unfinished_phase_places
 from pn2plc.cell.prevention import prevent_deadlocks
 from pn2plc.cli import main
-
-import pytest
 
 
 def _built():

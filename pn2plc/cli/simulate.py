@@ -12,8 +12,6 @@ DEFAULT_SCANS = 100
 # A run longer than this from an inputs file is refused unless asked for: on the silo cell a million
 # scans (2.8 hours of PLC time at 10 ms) take about 30 s and write about 100 MB of trace.
 DEFAULT_MAX_SCANS = 1_000_000
-CLOSED_LOOP_KEYS = {"cycles", "violations", "faults", "deadlock", "seconds", "scans", "stalled", "target", "style",
-                    "scenario", "notes"}
 
 
 def register(sub) -> None:
@@ -157,7 +155,7 @@ def run_closed_loop(args) -> int:
         out(f"  FAULTs: {summary['faults']}; deadlock: {'yes' if summary['deadlock'] else 'no'}")
         if summary.get("scenario"):
             out(f"  scenario {summary['scenario']}: " + "; ".join(f"{k}: {v}" for k, v in summary["notes"].items()))
-        for key in sorted(set(summary) - CLOSED_LOOP_KEYS):  # what the plant model reported
+        for key in sorted(summary.plant_keys):  # what the plant model reported
             out(f"  {key}: {json.dumps(summary[key])}")
         if args.plot:
             out(f"  timeline written to {args.plot}")

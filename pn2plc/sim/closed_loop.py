@@ -283,6 +283,12 @@ def _scenario(plant_file, name: str, options: dict | None):
     return found if found is not None else faults.scenario(name, **(options or {}))
 
 
+class Summary(dict):
+    """The summary of a closed-loop run; ``plant_keys`` are the keys the plant model's ``summary()`` added."""
+
+    plant_keys: tuple = ()
+
+
 def simulate_file(net_path, plant_file, *, seconds: float = DEFAULT_SECONDS, target: str = "codesys",
                   style: str = "oop", dt_ms: int = 10, plot=None, scenario: str | None = None,
                   scenario_options: dict | None = None, stall_seconds: float = DEFAULT_STALL_SECONDS) -> dict:
@@ -292,7 +298,7 @@ def simulate_file(net_path, plant_file, *, seconds: float = DEFAULT_SECONDS, tar
     ``pn2plc.sim.faults.SCENARIOS``. The summary has
     ``cycles, violations, faults, deadlock, seconds, scans`` (plus ``stalled``,
     ``target``, ``style``, with a scenario ``scenario`` and its ``notes``, and
-    whatever the plant's ``summary()`` adds).
+    whatever the plant's ``summary()`` adds, named in its ``plant_keys``).
     """
     from pn2plc.sim.timeline import write_svg
 
@@ -305,10 +311,12 @@ def simulate_file(net_path, plant_file, *, seconds: float = DEFAULT_SECONDS, tar
             result.plant.write_svg(plot)
         else:
             write_svg(result.timeline, plot, title=f"{net.name}: services, levels and temperatures")
-    summary = dict(result.summary)
-    if hasattr(result.plant, "summary"):  # what the plant model observed (e.g. the warehouse's missions)
-        summary.update({k: v for k, v in result.plant.summary().items() if k not in summary})
+    summary = Summary(result.summary)
     if chosen is not None:
         summary["scenario"] = chosen.name
         summary["notes"] = dict(chosen.notes)
+    if hasattr(result.plant, "summary"):  # what the plant model observed (e.g. the warehouse's missions)
+        observed = {k: v for k, v in result.plant.summary().items() if k not in summary}
+        summary.update(observed)
+        summary.plant_keys = tuple(observed)
     return summary

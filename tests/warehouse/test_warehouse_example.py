@@ -84,6 +84,19 @@ def test_simulate_command_prints_the_warehouse_summary(tmp_path, capsys):
     assert picture.startswith("<?xml") and "<title>SU 1 on A1 " in picture and "<title>B4 out of order" in picture
 
 
+def test_simulate_text_output_lists_what_the_plant_observed(capsys):
+    from pn2plc.cli import main
+
+    assert main(["simulate", str(NET), "--engine", "st", "--plant", str(PLANT), "--seconds", "8",
+                 "--scenario", "thesis"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    closed_loop_keys = {"cycles", "violations", "faults", "deadlock", "seconds", "scans", "stalled", "target",
+                        "style", "scenario", "notes"}
+    listed = [line.split(":")[0].strip() for line in lines[5:] if line.startswith("  ") and ": " in line]
+    assert "  paths: 27" in lines and "collisions" in listed and "first_search" in listed, lines
+    assert not closed_loop_keys & set(listed), lines  # the closed loop's own figures are printed above
+
+
 @pytest.mark.parametrize("text, where", [
     ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\nlinks:\n  - [A1, B9]\n",
      "<input>:6:10: links[0]: node 'B9' is not in 'nodes'"),

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 from pn2plc.cli.common import add_memory_option, memory_budget, non_negative_int, out
@@ -240,7 +241,8 @@ def run_replace(args) -> int:
     marking = read_marking(args.marking, built.net)
     result = replace_instance(built, marking, args.broken, args.by, max_states=max(args.max_states, 1),
                               budget=memory_budget(args), source=args.marking)
-    if args.output:
+    consistent = result.invariants_hold and result.reachable is not False
+    if args.output and consistent:  # a marking that fails its checks is not one to load into a PLC
         write_text(args.output, "".join(f"{json.dumps(p)}: {n}\n" for p, n in result.marking.items() if n))
     if args.json:
         out(json.dumps(result.to_dict(), indent=2))
@@ -255,4 +257,6 @@ def run_replace(args) -> int:
             out(f"  ... and {len(result.violated_text) - SHOWN_INVARIANTS} more (--json lists them all)")
         out("reachable: " + {True: "yes", False: "no", None: "not decided (state space too large)"}[result.reachable])
         out(result.note)
-    return 0 if result.invariants_hold and result.reachable is not False else 3
+    if args.output and not consistent:
+        sys.stderr.write(f"pn2plc: the new marking fails its checks: {args.output} not written\n")
+    return 0 if consistent else 3

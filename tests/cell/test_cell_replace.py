@@ -62,9 +62,10 @@ def test_an_inconsistent_marking_is_reported(tmp_path, capsys):
     out = tmp_path / "new.yaml"
     assert main(["cell", "replace", str(source), "--marking", str(marking), "--broken", "wtc1", "--by", "wtc2",
                  "-o", str(out), "--json"]) == 3
-    document = json.loads(capsys.readouterr().out)
-    assert document["reachable"] is False
-    assert "Watcher.wtc2.moving" in out.read_text()
+    captured = capsys.readouterr()
+    document = json.loads(captured.out)
+    assert document["reachable"] is False and "Watcher.wtc2.moving" in document["marking"]
+    assert not out.exists() and f"{out} not written" in captured.err  # not a marking to load into a PLC
     marking.write_text("Nowhere: 1\n")
     assert main(["cell", "replace", str(source), "--marking", str(marking), "--broken", "wtc1", "--by", "wtc2"]) == 2
     assert f"{marking}:1:1: 'Nowhere' is not a place" in capsys.readouterr().err

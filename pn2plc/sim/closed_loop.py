@@ -65,6 +65,9 @@ def load_plant_module(path):
         raise Pn2plcError("plant file not found", file=str(path))
     name = "pn2plc_plant_" + hashlib.sha256(str(path.resolve()).encode("utf-8")).hexdigest()[:16]
     spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None:  # not a suffix Python imports
+        raise Pn2plcError("a plant file is a Python module (a .py file defining create_plant(**options))",
+                          file=str(path))
     module = importlib.util.module_from_spec(spec)
     sys.modules[name] = module
     try:

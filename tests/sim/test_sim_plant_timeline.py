@@ -105,6 +105,10 @@ def test_bad_plant_files(tmp_path):
     broken.write_text("raise ValueError('boom')\n")
     with pytest.raises(Pn2plcError, match="boom"):
         load_plant_module(broken)
+    yaml_file = tmp_path / "plant.yaml"  # not something Python imports
+    yaml_file.write_text("name: x\n")
+    with pytest.raises(Pn2plcError, match=r"a plant file is a Python module \(a \.py file"):
+        load_plant_module(yaml_file)
 
 
 def test_intervals():

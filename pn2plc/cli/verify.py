@@ -26,8 +26,9 @@ def register(sub) -> None:
     parser.add_argument("net", help="net.yaml or .pnml file")
     from pn2plc.codegen import targets
 
-    parser.add_argument("--target", choices=targets.target_names(), default=targets.DEFAULT,
-                        help="the artefact to execute (default codesys: the PLCopen XML file itself)")
+    parser.add_argument("--target", choices=targets.target_names(), default=None,
+                        help=f"the artefact to execute (default {targets.DEFAULT}: the PLCopen XML file itself; "
+                             f"iec with --executor native)")
     parser.add_argument("--style", choices=STYLES + ("all",), default="all",
                         help="code style (default: all the styles the target and --alloc have)")
     parser.add_argument("--alloc", choices=("static", "dynamic"), default="static",
@@ -78,6 +79,10 @@ def run(args) -> int:
     from pn2plc.equivalence import (EmittedEngine, delay_note, input_combinations, junit_xml, verify_exhaustive,
                                     verify_random)
 
+    from pn2plc.codegen import targets
+
+    if args.target is None:  # as simulate --engine native: the file matiec compiles as it is
+        args.target = "iec" if args.executor == "native" else targets.DEFAULT
     net = supervised(load(args.net, supervisor=True))
     dt_ms = duration_ms(args.dt, "--dt")
     chosen = variants(args, dt_ms)

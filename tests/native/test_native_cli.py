@@ -32,9 +32,9 @@ def test_simulate_native_writes_the_reference_trace_bytes(toolchain, mutex, tmp_
 
 
 def test_verify_native_random_and_exhaustive(toolchain, mutex, capsys):
-    assert main(["verify", str(mutex), "--executor", "native", "--target", "iec", "--runs", "3",
+    assert main(["verify", str(mutex), "--executor", "native", "--runs", "3",  # the iec file by default
                  *native_options(toolchain)]) == 0
-    assert "native (matiec)" in capsys.readouterr().out
+    assert "target iec, style flat, alloc static, native (matiec)" in capsys.readouterr().out
     assert main(["verify", str(mutex), "--executor", "native", "--target", "iec", "--exhaustive",
                  *native_options(toolchain)]) == 0
     assert "equivalent" in capsys.readouterr().out

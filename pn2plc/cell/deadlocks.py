@@ -7,16 +7,27 @@ and holders), every resource instance with its states and holder, the circular
 wait among tasks if there is one, and the shortest sequence of events that
 leads there. A dead marking in which every task instance sits in a phase
 without outgoing rows is a termination, not a deadlock, and is listed apart.
+
+Partial deadlocks are reported too: in a reachable marking m, a set of task
+instances is deadlocked when none of their transitions can fire in any marking
+reachable from m while they are in a non-final phase (a phase with outgoing
+rows), even if the rest of the cell goes on. They are found on the complete
+reachability graph: a task instance in a non-final phase none of whose
+transitions fires inside a terminal strongly connected component is blocked
+forever (:func:`pn2plc.supervisor.liveness.blocked_forever`); the marking
+explained is the component's first in breadth-first order, so the sequence is
+a shortest one into it. A dead marking is the total case.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from pn2plc.analysis.budget import MemoryBudget
+from pn2plc.analysis.budget import BudgetExceeded, MemoryBudget
 from pn2plc.analysis.reachability import explore
 from pn2plc.cell.build import BuiltCell
 from pn2plc.cell.merge import COMPLETION, REQUEST
+from pn2plc.supervisor.liveness import blocked_forever
 
 
 @dataclass
@@ -50,9 +61,10 @@ class Deadlock:
     circular_wait: list
     sequence: list  # every event, in cell terms
     service_events: list  # the task-synchronised ones only
+    partial: bool = False  # other task instances go on forever: only ``tasks`` are blocked
 
     def to_dict(self) -> dict:
-        return {"tasks": [t.__dict__ | {"label": t.label} for t in self.tasks],
+        return {"kind": "partial" if self.partial else "total", "tasks": [t.__dict__ | {"label": t.label} for t in self.tasks],
                 "resources": [r.__dict__ for r in self.resources], "involved": self.involved,
                 "events_that_cannot_occur": self.blocked_events, "circular_wait": self.circular_wait,
                 "sequence": self.sequence, "service_events": self.service_events}
@@ -83,7 +95,8 @@ class DeadlockReport:
             return "\n".join(lines) + "\n"
         lines.append(f"{len(self.deadlocks)} reachable deadlock(s)")
         for number, d in enumerate(self.deadlocks, 1):
-            lines.append(f"deadlock {number}: {', '.join(d.involved)}")
+            lines.append(f"deadlock {number}{' (partial: the rest of the cell goes on)' if d.partial else ''}: "
+                         f"{', '.join(d.involved)}")
             for t in d.tasks:
                 holds = "; ".join(f"{r} {', '.join(i)}" for r, i in t.holds.items()) or "nothing"
                 lines.append(f"  task {t.label} is blocked in phase '{t.phase}', holding {holds}")
@@ -99,7 +112,8 @@ class DeadlockReport:
             if d.circular_wait:
                 lines.append("  circular wait: " + " -> ".join(d.circular_wait))
             lines.append("  events that cannot occur: " + ", ".join(d.blocked_events))
-            lines.append(f"  shortest sequence of service events ({len(d.service_events)}):")
+            lines.append(f"  shortest sequence of service events ({len(d.service_events)})"
+                         + (" to the first state of the blocked behaviour:" if d.partial else ":"))
             lines.extend(f"    {i}. {e}" for i, e in enumerate(d.service_events, 1))
         return "\n".join(lines) + "\n"
 
@@ -131,7 +145,33 @@ def find_deadlocks(built: BuiltCell, *, max_states: int = 1_000_000, budget: Mem
             report.terminations += 1
         else:
             report.deadlocks.append(explain.deadlock(int(state), marked, result.sequence_to(int(state))))
+    if not result.complete:
+        return report
+    try:
+        partial = blocked_forever(result, task_owners(built), budget=budget)
+    except BudgetExceeded as stop:
+        report.complete = False
+        report.reason = f"partial deadlocks not searched: {stop}"
+        return report
+    for found in partial:
+        marked = [names[i] for i in range(len(names)) if result.markings[found.state][i] > 0]
+        report.deadlocks.append(explain.deadlock(found.state, marked, result.sequence_to(found.state),
+                                                 only=found.blocked))
     return report
+
+
+def task_owners(built: BuiltCell) -> dict:
+    """Task instance label -> (its transitions, its phase places with outgoing rows) in the unfolded net."""
+    unfinished = unfinished_phase_places(built)
+    owners: dict = {}
+    tasks = {task.name for task in built.cell.tasks}
+    for name, info in built.unfolding.cell_map["transitions"].items():
+        if info["block"] in tasks:
+            owners.setdefault(f"{info['block']}.{info['instance']}", (set(), set()))[0].add(name)
+    for name in unfinished:
+        info = built.unfolding.cell_map["places"][name]
+        owners.setdefault(f"{info['block']}.{info['instance']}", (set(), set()))[1].add(name)
+    return {label: owners[label] for label in sorted(owners)}
 
 
 class _Explainer:
@@ -154,7 +194,8 @@ class _Explainer:
                          if r != info["block"])
         return f"{who}: {what}" + (f" ({used})" if used else "")
 
-    def deadlock(self, state: int, marked: list, sequence: list) -> Deadlock:
+    def deadlock(self, state: int, marked: list, sequence: list, only=None) -> Deadlock:
+        """The dead marking explained; ``only``: the labels of the blocked task instances of a partial one."""
         tasks, resource_states, holders = [], {}, {}
         for name in marked:
             info = self.places.get(name)
@@ -170,6 +211,8 @@ class _Explainer:
                 resource_states.setdefault((info["block"], info["instance"]), []).append(key)
         views, blocked_events, waiting_on = [], [], {}
         for info, _ in tasks:
+            if only is not None and f"{info['block']}.{info['instance']}" not in only:
+                continue
             task = self.cell.block(info["block"])
             rows = [row for row in task.rows if row.source == info["phase"]]
             waits = []
@@ -210,7 +253,7 @@ class _Explainer:
                    if self.transitions.get(name, {}).get("kind") in (REQUEST, COMPLETION)]
         return Deadlock(state=state, tasks=blocked, resources=resources, involved=involved,
                         blocked_events=blocked_events, circular_wait=_cycle(waiting_on), sequence=steps,
-                        service_events=service)
+                        service_events=service, partial=only is not None)
 
 
 def _cycle(waiting_on: dict) -> list:

@@ -11,8 +11,11 @@ yardstick for any deadlock-prevention supervisor, which must admit a subset.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
+from pn2plc.analysis.budget import MemoryBudget
 from pn2plc.analysis.reachability import ReachabilityResult
 from pn2plc.supervisor.linear import is_controllable
 
@@ -48,3 +51,64 @@ def deadlock_avoiding_states(plant: ReachabilityResult,
         graph = csr_matrix((np.ones(int(keep.sum()), dtype=np.int8), (src[keep], dst[keep])), shape=(n, n))
         reached[breadth_first_order(graph, 0, directed=True, return_predecessors=False)] = True
     return good, reached
+
+
+@dataclass(frozen=True)
+class PartialDeadlock:
+    """A terminal strongly connected component of the state space in which some owners are blocked."""
+
+    state: int  # the component's first state in breadth-first order (a shortest way in)
+    blocked: tuple  # owner labels, in the order given
+    states: int  # states in the component
+
+
+# networkx's graph costs far more than the arrays it is built from: bytes charged per state and per firing
+_GRAPH_STATE_BYTES = 600
+_GRAPH_FIRING_BYTES = 300
+
+
+def blocked_forever(explored: ReachabilityResult, owners: dict,
+                    budget: MemoryBudget | None = None) -> list[PartialDeadlock]:
+    """Partial deadlocks: for each terminal strongly connected component that is not a single dead state,
+    the owners none of whose transitions fires inside it while one of their ``unfinished`` places is marked.
+
+    ``owners``: label -> (transition names, unfinished place names), e.g. a cell's task instances. From a
+    marking of a terminal component the search never leaves it, so an owner whose transitions do not fire
+    there never moves again; an owner stuck from any reachable marking is stuck in every terminal component
+    reachable from it, so these components find every partial deadlock. Dead states (total deadlocks) are
+    left to :attr:`ReachabilityResult.deadlock_states`. Needs the complete state space; raises
+    :class:`BudgetExceeded` when the graph does not fit ``budget``.
+    """
+    import networkx as nx
+
+    if not explored.complete:
+        raise ValueError("partial deadlocks need the complete state space")
+    if budget is not None:
+        budget.charge(explored.states * _GRAPH_STATE_BYTES + explored.firings * _GRAPH_FIRING_BYTES,
+                      "the strongly connected components of the state space")
+    graph = nx.DiGraph()
+    graph.add_nodes_from(range(explored.states))
+    graph.add_edges_from(zip(explored.src.tolist(), explored.dst.tolist()))
+    condensed = nx.condensation(graph)
+    transition_index = explored.net.transition_index
+    place_index = explored.net.place_index
+    owned = {label: (np.array(sorted(transition_index[t] for t in transitions if t in transition_index),
+                              dtype=np.int64),
+                     sorted(place_index[p] for p in places if p in place_index))
+             for label, (transitions, places) in owners.items()}
+    out = []
+    for component in condensed.nodes:
+        if condensed.out_degree(component):
+            continue
+        members = np.array(sorted(condensed.nodes[component]["members"]), dtype=np.int64)
+        first = int(members[0])
+        inside = np.isin(explored.src, members)
+        if not inside.any():  # a dead state: a total deadlock or a legal final state
+            continue
+        fired = set(np.unique(explored.transition[inside]).tolist())
+        marking = explored.markings[first]
+        blocked = tuple(label for label, (transitions, places) in owned.items()
+                        if any(marking[p] > 0 for p in places) and fired.isdisjoint(transitions.tolist()))
+        if blocked:
+            out.append(PartialDeadlock(state=first, blocked=blocked, states=int(members.size)))
+    return sorted(out, key=lambda d: d.state)

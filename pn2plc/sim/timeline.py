@@ -39,6 +39,18 @@ def _nice_step(span: float, target: int = 10) -> float:
     return float(int(raw) + 1)
 
 
+def time_grid(svg, x, end: float, top: float, height: float) -> None:
+    """Vertical lines at round times from 0 to ``end`` (``x``: seconds to abscissa), labelled in s."""
+    step = _nice_step(end)
+    grid = etree.SubElement(svg, "g", stroke="#dddddd")
+    t = 0.0
+    while t <= end + 1e-9:
+        etree.SubElement(grid, "line", x1=_num(x(t)), y1=str(top), x2=_num(x(t)), y2=str(height - 24))
+        etree.SubElement(svg, "text", x=_num(x(t)), y=str(height - 10), **{"text-anchor": "middle"}).text = \
+            f"{_num(t)} s"
+        t += step
+
+
 def intervals(times, values) -> list:
     """[(start, end, value)] of the stretches where ``values`` is non-zero and constant."""
     out = []
@@ -86,15 +98,7 @@ def svg_bytes(timeline, title: str = "") -> bytes:
         title or "services and plant over time"
     colors = _colors(timeline)
 
-    # time grid
-    step = _nice_step(end)
-    grid = etree.SubElement(svg, "g", stroke="#dddddd")
-    t = 0.0
-    while t <= end + 1e-9:
-        etree.SubElement(grid, "line", x1=_num(x(t)), y1=str(top), x2=_num(x(t)), y2=str(height - 24))
-        etree.SubElement(svg, "text", x=_num(x(t)), y=str(height - 10), **{"text-anchor": "middle"}).text = \
-            f"{_num(t)} s"
-        t += step
+    time_grid(svg, x, end, top, height)
 
     # Gantt rows
     for row, inst in enumerate(instances):

@@ -11,7 +11,7 @@ from __future__ import annotations
 from lxml import etree
 
 from pn2plc.atomic import write_bytes
-from pn2plc.sim.timeline import PALETTE, SVG_NS, _nice_step, _num
+from pn2plc.sim.timeline import PALETTE, SVG_NS, _num, time_grid
 
 WIDTH = 1000
 LEFT = 90
@@ -47,14 +47,7 @@ def svg_bytes(layout, stays, outages, costs, end_s: float, title: str = "") -> b
     etree.SubElement(svg, "rect", x="0", y="0", width=str(WIDTH), height=str(height), fill="white")
     etree.SubElement(svg, "text", x=str(LEFT), y="18", **{"font-size": "13"}).text = \
         title or "stock units on the nodes over time"
-    step = _nice_step(end)
-    grid = etree.SubElement(svg, "g", stroke="#dddddd")
-    t = 0.0
-    while t <= end + 1e-9:
-        etree.SubElement(grid, "line", x1=_num(x(t)), y1=str(top), x2=_num(x(t)), y2=str(height - 24))
-        etree.SubElement(svg, "text", x=_num(x(t)), y=str(height - 10), **{"text-anchor": "middle"}).text = \
-            f"{_num(t)} s"
-        t += step
+    time_grid(svg, x, end, top, height)
     for zone, names in zones:
         etree.SubElement(svg, "text", x="8", y=_num(row_y[names[0]] + ROW * 0.8),
                          **{"font-weight": "bold"}).text = f"zone {zone}"

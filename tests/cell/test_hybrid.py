@@ -90,10 +90,10 @@ def watcher(parameters):
                           definitions={"at_final_position": "Watcher.x1 = posDes"})
 
 
-def arm_run(p, a, vmax, start=1.0):
+def arm_run(p, a, vmax, start=1.0, until=60.0):
     resource = watcher({"HomePos": 0.0, "vDes": vmax, "vmax": vmax, "a": a})
     return resource.run([Request(0.0, "acquisition_request"), Request(start, "go_to_pos", {"destPos": p})],
-                        until=start + 60.0)
+                        until=start + until)
 
 
 def times(run):

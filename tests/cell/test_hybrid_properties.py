@@ -10,7 +10,10 @@ reference can resolve) are left out: there the two methods may disagree by
 design (a touch is one event at the extremum).
 """
 
+import math
+
 import numpy as np
+import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
@@ -129,3 +132,23 @@ def test_crossings_are_deterministic(case):
     _, threshold = reference(case)
     mode = LinearMode(name="m", A=A, b=b)
     assert crossings(mode, x0, threshold, HORIZON) == crossings(mode, x0, threshold, HORIZON)
+
+
+@settings(max_examples=15)
+@given(st.floats(0.1, 10.0), st.floats(0.1, 3.0), st.floats(0.1, 3.0), st.floats(0.0, 2.0))
+def test_the_arm_switches_modes_at_the_times_of_its_motion_profile(p, a, vmax, start):
+    from tests.cell.test_hybrid import arm_run
+
+    assume(abs(p - vmax * vmax / a) > 1e-3)  # not on the edge between the two profiles
+    run = arm_run(p, a, vmax, start, until=p / vmax + vmax / a + 2 * math.sqrt(p / a) + 1)
+    t = {e["event"]: e["t"] for e in run.events}
+    assert [e["t"] for e in run.events] == sorted(e["t"] for e in run.events)
+    if p > vmax * vmax / a:  # trapezoid: accelerate to vmax, cruise, brake
+        assert t["go_const"] == pytest.approx(start + vmax / a, abs=1e-7)
+        braking, stop = start + p / vmax, start + p / vmax + vmax / a
+    else:  # triangle: brake half way
+        assert "go_const" not in t
+        braking, stop = start + math.sqrt(p / a), start + 2 * math.sqrt(p / a)
+    assert t["at_deceleration_position"] == pytest.approx(braking, abs=1e-7)
+    assert t["at_final_position"] == pytest.approx(stop, abs=1e-7)
+    assert run.final_x == pytest.approx((p, 0.0), abs=1e-7)

@@ -1,7 +1,6 @@
 """The timeline of a hybrid resource run: bands at the switch times, curves on the motion profile."""
 
 import numpy as np
-import pytest
 from lxml import etree
 
 from pn2plc.cell.hybrid_timeline import curves, state_bands, svg_bytes, write_svg

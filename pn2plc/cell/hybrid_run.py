@@ -85,11 +85,14 @@ class Run:
 class HybridResource:
     """A hybrid resource instance, ready to run: its table, modes and the values of its parameters."""
 
-    def __init__(self, resource: Resource, instance: str, parameters: dict, definitions: dict | None = None):
+    def __init__(self, resource: Resource, instance: str, parameters: dict, definitions: dict | None = None,
+                 source: str | None = None):
+        """``source`` is the cell file, named with the resource's line in the errors about its description."""
         if resource.kind != HYBRID or resource.continuous is None:
             raise Pn2plcError(f"resource '{resource.name}' is not hybrid: it has no continuous state to run")
         self.resource = resource
         self.instance = instance
+        self.source = source
         self.parameters = {k: float(v) for k, v in parameters.items()}
         self.variables = resource.continuous.variables
         self.definitions = dict(resource.conditions)
@@ -103,11 +106,16 @@ class HybridResource:
             for alternative in row.alternatives:
                 for block, _ in alternative.tests:
                     if block != resource.name:
-                        raise Pn2plcError(f"row {row.index + 1} of '{resource.name}' tests '{block}': a resource run "
+                        raise self._fail(f"row {row.index + 1} of '{resource.name}' tests '{block}': a resource run "
                                           f"alone cannot decide states of other blocks")
                 if row.delay_ms:
-                    raise Pn2plcError(f"row {row.index + 1} of '{resource.name}' has a duration; timed rows are not "
+                    raise self._fail(f"row {row.index + 1} of '{resource.name}' has a duration; timed rows are not "
                                       f"simulated by the resource run")
+
+    def _fail(self, message: str) -> Pn2plcError:
+        line, column = (tuple(self.resource.where) + (None, None))[:2]
+        return Pn2plcError(message, file=self.source, line=line, column=column,
+                           element=f"resource '{self.resource.name}' ({self.instance})")
 
     # ------------------------------------------------------------------ expressions
     def _comparison_of(self, name, text):
@@ -115,11 +123,11 @@ class HybridResource:
         try:
             tree = parse_expression(text)
         except ExpressionError as problem:
-            raise Pn2plcError(f"condition '{name}': {problem}") from None
+            raise self._fail(f"condition '{name}': {problem}") from None
         if tree[0] != "cmp":
             if tree[0] == "name":
                 return None
-            raise Pn2plcError(f"condition '{name}': only one comparison can be a continuous event, not '{text}'")
+            raise self._fail(f"condition '{name}': only one comparison can be a continuous event, not '{text}'")
         left, op, right = tree[1].split(" ")
         return self._operand(left), op, self._operand(right)
 
@@ -127,7 +135,7 @@ class HybridResource:
         if "." in text:
             owner, member = text.split(".", 1)
             if owner != self.resource.name:
-                raise Pn2plcError(f"'{text}': the resource '{self.resource.name}' can only compare its own variables")
+                raise self._fail(f"'{text}': the resource '{self.resource.name}' can only compare its own variables")
             return member
         return text
 
@@ -140,7 +148,7 @@ class HybridResource:
             return float(data[name])
         if name in self.parameters:
             return self.parameters[name]
-        raise Pn2plcError(f"'{name}' of '{self.resource.name}' has no value: give it as a parameter or as data")
+        raise self._fail(f"'{name}' of '{self.resource.name}' has no value: give it as a parameter or as data")
 
     def threshold(self, name: str, x, data: dict) -> Threshold:
         """The comparison ``name`` as c.x <op> level with the data and parameters of now."""
@@ -153,14 +161,14 @@ class HybridResource:
             else:
                 level -= sign * self.value(side, x, data)
         if not weights.any():
-            raise Pn2plcError(f"condition '{name}' compares no continuous variable of '{self.resource.name}'")
+            raise self._fail(f"condition '{name}' compares no continuous variable of '{self.resource.name}'")
         return Threshold(name=name, weights=weights, op=op, level=level)
 
     def run_action(self, text: str, x, data: dict) -> None:
         for part in text.split(";"):
             match = _ACTION.match(part)
             if match is None:
-                raise Pn2plcError(f"action '{part.strip()}' of '{self.resource.name}': write name := expression")
+                raise self._fail(f"action '{part.strip()}' of '{self.resource.name}': write name := expression")
             target, expression = match.groups()
             call = _CALL.match(expression)
             if call is None:
@@ -168,7 +176,7 @@ class HybridResource:
                 continue
             function, args = call.group(1), [a.strip() for a in call.group(2).split(",")]
             if function != "f" or len(args) != 3:
-                raise Pn2plcError(f"action '{part.strip()}': the only function is f(posDes, x2, vmax)")
+                raise self._fail(f"action '{part.strip()}': the only function is f(posDes, x2, vmax)")
             pos_des, x2, vmax = (self.value(a, x, data) for a in args)
             data[target] = deceleration_point(pos_des, x2, vmax, x1=self.value(self.variables[0], x, data),
                                               a=self.value("a", x, data))
@@ -177,7 +185,7 @@ class HybridResource:
     def mode_of(self, states) -> LinearMode | None:
         modes = [m for m in self.resource.continuous.modes if set(m.states) & set(states)]
         if len(modes) > 1:
-            raise Pn2plcError(f"'{self.resource.name}' is in modes {', '.join(m.name for m in modes)} at once")
+            raise self._fail(f"'{self.resource.name}' is in modes {', '.join(m.name for m in modes)} at once")
         if not modes:
             return None
         mode = modes[0]
@@ -207,18 +215,18 @@ class HybridResource:
         requests = sorted(requests, key=lambda r: r.time)
         for request in requests:
             if request.event not in self.resource.requests:
-                raise Pn2plcError(f"'{request.event}' is not a request of '{self.resource.name}'")
+                raise self._fail(f"'{request.event}' is not a request of '{self.resource.name}'")
             allowed = {d.data for d in self.resource.data if d.event == request.event}
             allowed |= {name for action in self.resource.actions for name in action.data}
             unknown = sorted(set(request.data) - allowed)
             if unknown:
-                raise Pn2plcError(f"request '{request.event}' of '{self.resource.name}' carries '{unknown[0]}', "
+                raise self._fail(f"request '{request.event}' of '{self.resource.name}' carries '{unknown[0]}', "
                                   f"which is neither its data nor the data of an action")
             if not 0 <= request.time <= until:
-                raise Pn2plcError(f"request '{request.event}' at {request.time} s is outside the run [0, {until}]")
+                raise self._fail(f"request '{request.event}' at {request.time} s is outside the run [0, {until}]")
         initial = self.resource.continuous.initial if x0 is None else x0
         if len(initial) != len(self.variables):
-            raise Pn2plcError(f"'{self.resource.name}' has {len(self.variables)} continuous variables, "
+            raise self._fail(f"'{self.resource.name}' has {len(self.variables)} continuous variables, "
                               f"not {len(initial)}")
         x = np.array([self.value(str(v), (), {}) for v in initial], dtype=float)
         states = list(self.resource.initial)
@@ -262,7 +270,7 @@ class HybridResource:
                                "states": list(states), "x": [round(float(v), 12) for v in x]})
                 if len(events) > MAX_STEPS_PER_INSTANT and all(e["t"] == events[-1]["t"]
                                                                for e in events[-MAX_STEPS_PER_INSTANT:]):
-                    raise Pn2plcError(f"'{self.instance}': conditions keep firing at t = {t:.9g} s")
+                    raise self._fail(f"'{self.instance}': conditions keep firing at t = {t:.9g} s")
         return Run(instance=self.instance, events=events, time_per_mode=per_mode, final_states=tuple(states),
                    final_x=tuple(float(v) for v in x), segments=segments)
 

@@ -160,6 +160,11 @@ def test_bad_runs_are_refused_with_a_clear_error():
     with pytest.raises(Pn2plcError, match="'vmax' of 'Watcher' has no value"):
         watcher({"HomePos": 0.0, "vDes": 0.5, "a": 0.25}).run(
             [Request(0.0, "acquisition_request"), Request(0.0, "go_to_pos", {"destPos": 1.0})], until=10.0)
+    cell = read_cell_yaml(EXAMPLES / "drilling_cell.yaml")
+    located = HybridResource(cell.resource("Watcher"), "wtc1", {}, source=cell.source)
+    where = r"drilling_cell.yaml:\d+:\d+: resource 'Watcher' \(wtc1\): "
+    with pytest.raises(Pn2plcError, match=where + "'HomePos' of 'Watcher' has no value"):
+        located.run([], until=1.0)
     cell = read_cell_yaml(EXAMPLES / "assembling_cell.yaml")
     with pytest.raises(Pn2plcError, match="'Human' is not hybrid"):
         HybridResource(cell.resource("Human"), "hmn1", {})

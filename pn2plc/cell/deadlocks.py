@@ -161,16 +161,17 @@ def find_deadlocks(built: BuiltCell, *, max_states: int = 1_000_000, budget: Mem
 
 
 def task_owners(built: BuiltCell) -> dict:
-    """Task instance label -> (its transitions, its phase places with outgoing rows) in the unfolded net."""
+    """Task instance label -> (its transitions, {its phase place with outgoing rows: "phase 'name'"}) in the
+    unfolded net: the owners of :func:`pn2plc.supervisor.liveness.blocked_forever`."""
     unfinished = unfinished_phase_places(built)
     owners: dict = {}
     tasks = {task.name for task in built.cell.tasks}
     for name, info in built.unfolding.cell_map["transitions"].items():
         if info["block"] in tasks:
-            owners.setdefault(f"{info['block']}.{info['instance']}", (set(), set()))[0].add(name)
+            owners.setdefault(f"{info['block']}.{info['instance']}", (set(), {}))[0].add(name)
     for name in unfinished:
         info = built.unfolding.cell_map["places"][name]
-        owners.setdefault(f"{info['block']}.{info['instance']}", (set(), set()))[1].add(name)
+        owners.setdefault(f"{info['block']}.{info['instance']}", (set(), {}))[1][name] = f"phase '{info['phase']}'"
     return {label: owners[label] for label in sorted(owners)}
 
 

@@ -11,7 +11,12 @@ deadlocks: the unmarked places of a dead marking contain a siphon, a minimal
 initially marked one of those is controlled, and the search is repeated on the
 supervised net (monitor places can form new siphons: their constraints are
 rewritten over plant places by the monitor's place invariant) until no
-deadlock is reachable. ``covering`` is the maximally permissive supervisor of
+deadlock is reachable. Given ``owners`` (e.g. a cell's task instances), partial
+deadlocks count too (some owners blocked forever while the rest goes on,
+:func:`pn2plc.supervisor.liveness.blocked_forever`): the places empty in every
+state of such a terminal component contain a siphon as a dead marking's do,
+and it is controlled the same way; the final proof checks that none remains,
+for both methods. ``covering`` is the maximally permissive supervisor of
 :mod:`pn2plc.supervisor.covering`, when linear constraints can express it.
 
 Limits, said plainly: both need complete state spaces (a memory budget ends
@@ -38,13 +43,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pn2plc.analysis.budget import MemoryBudget
+from pn2plc.analysis.budget import BudgetExceeded, MemoryBudget
 from pn2plc.analysis.reachability import explore
 from pn2plc.analysis.siphons import minimal_siphon_within
 from pn2plc.model import MONITOR, Constraint, PetriNet, with_places_and_transitions
 from pn2plc.supervisor import SupervisorError, decide, synthesize
 from pn2plc.supervisor.covering import NotSeparable, linear_text, separating_constraints
-from pn2plc.supervisor.liveness import deadlock_avoiding_states
+from pn2plc.supervisor.liveness import blocked_forever, deadlock_avoiding_states
 
 MAX_ROUNDS = 12
 SIPHONS = "siphons"
@@ -156,9 +161,10 @@ def siphon_constraint(name: str, siphon, invariants: dict) -> Constraint:
 
 def prevent_deadlocks(plant: PetriNet, *, method: str = SIPHONS, max_states: int = 1_000_000,
                       budget_bytes: int | None = None, max_rounds: int = MAX_ROUNDS,
-                      unfinished=None) -> Prevention:
+                      unfinished=None, owners=None) -> Prevention:
     """A supervised net without reachable deadlocks, by ``method`` (SIPHONS or COVERING), and its proof;
-    a dead marking that marks none of the ``unfinished`` places is a legal final state (default: none is)."""
+    a dead marking that marks none of the ``unfinished`` places is a legal final state (default: none is).
+    ``owners``: label -> (transitions, {unfinished place: words}) whose partial deadlocks count as well."""
     def budget():
         return MemoryBudget(budget_bytes) if budget_bytes else MemoryBudget()
 
@@ -166,7 +172,7 @@ def prevent_deadlocks(plant: PetriNet, *, method: str = SIPHONS, max_states: int
     if method == COVERING:
         result = _covering(plant, plant_result, unfinished)
     else:
-        result = _siphons(plant, plant_result, max_states, budget, max_rounds, unfinished)
+        result = _siphons(plant, plant_result, max_states, budget, max_rounds, unfinished, owners)
     if result.deadlock_free is None and result.reason is None:
         final = explore(result.supervised, max_states=max_states, budget=budget(), check_unbounded=False)
         final_terminal = _terminal(final, unfinished)
@@ -179,12 +185,43 @@ def prevent_deadlocks(plant: PetriNet, *, method: str = SIPHONS, max_states: int
         elif not final.complete:
             result.complete = False
             result.reason = f"the search stopped before the end: {final.reason}"
+        elif _partial_remains(result, final, owners, budget()):
+            pass
         else:
             result.deadlock_free = True
             result.supervised_states = final.states
         if result.deadlock_free and plant_result.complete:
             _permissiveness(result, plant, plant_result, final, _terminal(plant_result, unfinished))
     return result
+
+
+def _partial_remains(result, final, owners, budget) -> bool:
+    """Record in ``result`` why the supervised state space ``final`` is not proven for ``owners``."""
+    if not owners:
+        return False
+    try:
+        partial = blocked_forever(final, owners, budget=budget)
+    except BudgetExceeded as stop:
+        result.complete = False
+        result.reason = f"partial deadlocks not searched: {stop}"
+        return True
+    if not partial:
+        return False
+    result.deadlock_free = False
+    result.reason = f"a partial deadlock remains ({_partial_text(partial[0], final, owners)})"
+    if len(partial) > 1:
+        result.reason += f", and {len(partial) - 1} more"
+    return True
+
+
+def _partial_text(found, explored, owners) -> str:
+    marking = explored.markings[found.state]
+    index = explored.net.place_index
+    blocked = [f"{label} in " + ", ".join(words for place, words in sorted(owners[label][1].items())
+                                         if marking[index[place]] > 0)
+               for label in found.blocked]
+    return (", ".join(blocked) + " blocked forever while the rest goes on, "
+            f"{len(explored.sequence_to(found.state))} firing(s) from the initial marking")
 
 
 def _covering(plant, plant_result, unfinished) -> Prevention:
@@ -215,7 +252,7 @@ def _covering(plant, plant_result, unfinished) -> Prevention:
     return result
 
 
-def _siphons(plant, plant_result, max_states, budget, max_rounds, unfinished) -> Prevention:
+def _siphons(plant, plant_result, max_states, budget, max_rounds, unfinished, owners) -> Prevention:
     constraints: list[Constraint] = []
     siphons: list = []
     result = Prevention(supervised=None, constraints=constraints, siphons=siphons, rounds=0, deadlock_free=None)
@@ -234,18 +271,31 @@ def _siphons(plant, plant_result, max_states, budget, max_rounds, unfinished) ->
         dead = explored.deadlock_states[~terminal[explored.deadlock_states]]
         result.history.append({"round": round_number, "states": explored.states, "deadlocks": int(dead.size),
                                "terminal": int(terminal.sum()), "complete": explored.complete})
-        if dead.size == 0:
+        names = supervised.place_names
+        # the places a bad behaviour keeps empty: a dead marking's, or those empty all through a terminal
+        # component where some owner is blocked forever
+        empties = [[names[i] for i in np.flatnonzero(explored.markings[state] == 0)] for state in dead]
+        if not empties and owners and explored.complete:
+            try:
+                partial = blocked_forever(explored, owners, budget=budget())
+            except BudgetExceeded as stop:
+                result.complete = False
+                result.reason = f"partial deadlocks not searched: {stop}"
+                return result
+            for found in partial:
+                ever = explored.markings[list(found.members)].any(axis=0)
+                empties.append([names[i] for i in np.flatnonzero(~ever)])
+            result.history[-1]["partial_deadlocks"] = len(partial)
+        if not empties:
             result.supervised = supervised  # proven by the final search in prevent_deadlocks
             result.history.pop()
             return result
         invariants = _monitor_invariants(net, supervised) if constraints else {}
-        names = supervised.place_names
         # a siphon that a legal final state empties is emptied by finishing, not by a deadlock
         finished = tuple(frozenset(names[i] for i in np.flatnonzero(explored.markings[s]))
                          for s in np.flatnonzero(terminal))
         added = 0
-        for state in dead:
-            empty = [names[i] for i in range(len(names)) if explored.markings[state][i] == 0]
+        for empty in empties:
             siphon = minimal_siphon_within(supervised, empty, initially_marked=True, meets=finished)
             if not siphon or siphon in siphons:
                 continue
@@ -257,7 +307,9 @@ def _siphons(plant, plant_result, max_states, budget, max_rounds, unfinished) ->
             added += 1
         if not added:
             result.deadlock_free = False
-            result.reason = "a reachable deadlock empties no new siphon: siphon control cannot remove it"
+            result.reason = ("a reachable deadlock empties no new siphon: siphon control cannot remove it"
+                             if dead.size else
+                             "a partial deadlock keeps no new siphon empty: siphon control cannot remove it")
             result.supervised = supervised
             return result
     result.deadlock_free = False

@@ -201,7 +201,7 @@ def run_analyze(args) -> int:
 
 def run_supervise(args) -> int:
     from pn2plc.atomic import write_text
-    from pn2plc.cell.deadlocks import unfinished_phase_places
+    from pn2plc.cell.deadlocks import task_owners, unfinished_phase_places
     from pn2plc.cell.prevention import prevent_deadlocks
     from pn2plc.errors import Pn2plcError
     from pn2plc.io import dump_net_yaml
@@ -215,7 +215,8 @@ def run_supervise(args) -> int:
         return 4
     check_program(built)
     result = prevent_deadlocks(built.net, method=args.method, max_states=args.max_states,
-                               budget_bytes=args.max_memory, unfinished=unfinished_phase_places(built))
+                               budget_bytes=args.max_memory, unfinished=unfinished_phase_places(built),
+                               owners=task_owners(built))
     if args.json:
         out(json.dumps(result.to_dict(), indent=2))
     else:

@@ -59,7 +59,7 @@ class PartialDeadlock:
 
     state: int  # the component's first state in breadth-first order (a shortest way in)
     blocked: tuple  # owner labels, in the order given
-    states: int  # states in the component
+    members: tuple  # the component's states, in breadth-first order
 
 
 # networkx's graph costs far more than the arrays it is built from: bytes charged per state and per firing
@@ -110,5 +110,5 @@ def blocked_forever(explored: ReachabilityResult, owners: dict,
         blocked = tuple(label for label, (transitions, places) in owned.items()
                         if any(marking[p] > 0 for p in places) and fired.isdisjoint(transitions.tolist()))
         if blocked:
-            out.append(PartialDeadlock(state=first, blocked=blocked, states=int(members.size)))
+            out.append(PartialDeadlock(state=first, blocked=blocked, members=tuple(members.tolist())))
     return sorted(out, key=lambda d: d.state)

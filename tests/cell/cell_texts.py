@@ -160,3 +160,80 @@ tasks:
       - {event: put_robot, resource: Robot, count: 1, role: release, as: free}
 instances: {Robot: [r1], Machine: [m1], JobA: [a1], JobB: [b1]}
 """
+
+# T1 and T2 take A and B in opposite orders (a circular wait) while T3 cycles forever on its own C:
+# the cell never stops as a whole, but T1 and T2 can be stuck for good (a partial deadlock).
+CIRCULAR_WAIT_BESIDE_A_LOOP = """\
+name: partial
+resources:
+  - name: A
+    kind: discrete
+    states: [idle, busy]
+    initial: [idle]
+    requests: [grab, free]
+    completions: []
+    transitions:
+      - {from: idle, when: grab, to: busy}
+      - {from: busy, when: free, to: idle}
+  - name: B
+    kind: discrete
+    states: [idle, busy]
+    initial: [idle]
+    requests: [grab, free]
+    completions: []
+    transitions:
+      - {from: idle, when: grab, to: busy}
+      - {from: busy, when: free, to: idle}
+  - name: C
+    kind: discrete
+    states: [idle, busy]
+    initial: [idle]
+    requests: [grab, free]
+    completions: []
+    transitions:
+      - {from: idle, when: grab, to: busy}
+      - {from: busy, when: free, to: idle}
+tasks:
+  - name: T1
+    phases: [ready, has_a, has_both, has_b]
+    initial: ready
+    requests: [get_a, get_b, put_a, put_b]
+    completions: []
+    transitions:
+      - {from: ready, when: get_a, to: has_a}
+      - {from: has_a, when: get_b, to: has_both}
+      - {from: has_both, when: put_a, to: has_b}
+      - {from: has_b, when: put_b, to: ready}
+    links:
+      - {event: get_a, resource: A, count: 1, role: acquire, as: grab}
+      - {event: get_b, resource: B, count: 1, role: acquire, as: grab}
+      - {event: put_a, resource: A, count: 1, role: release, as: free}
+      - {event: put_b, resource: B, count: 1, role: release, as: free}
+  - name: T2
+    phases: [ready, has_b, has_both, has_a]
+    initial: ready
+    requests: [get_a, get_b, put_a, put_b]
+    completions: []
+    transitions:
+      - {from: ready, when: get_b, to: has_b}
+      - {from: has_b, when: get_a, to: has_both}
+      - {from: has_both, when: put_b, to: has_a}
+      - {from: has_a, when: put_a, to: ready}
+    links:
+      - {event: get_a, resource: A, count: 1, role: acquire, as: grab}
+      - {event: get_b, resource: B, count: 1, role: acquire, as: grab}
+      - {event: put_a, resource: A, count: 1, role: release, as: free}
+      - {event: put_b, resource: B, count: 1, role: release, as: free}
+  - name: T3
+    phases: [ready, has_c]
+    initial: ready
+    requests: [get_c, put_c]
+    completions: []
+    transitions:
+      - {from: ready, when: get_c, to: has_c}
+      - {from: has_c, when: put_c, to: ready}
+    links:
+      - {event: get_c, resource: C, count: 1, role: acquire, as: grab}
+      - {event: put_c, resource: C, count: 1, role: release, as: free}
+instances: {A: [a1], B: [b1], C: [c1], T1: [t1], T2: [t2], T3: [t3]}
+"""

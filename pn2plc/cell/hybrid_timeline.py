@@ -14,7 +14,7 @@ import numpy as np
 from lxml import etree
 
 from pn2plc.atomic import write_bytes
-from pn2plc.sim.timeline import PALETTE, SVG_NS, _nice_step, _num
+from pn2plc.sim.timeline import PALETTE, SVG_NS, _num, time_grid
 
 WIDTH = 1000
 LEFT = 130
@@ -68,14 +68,7 @@ def svg_bytes(run, variables, title: str = "") -> bytes:
     etree.SubElement(svg, "text", x=str(LEFT), y="18", **{"font-size": "13"}).text = \
         title or f"{run.instance}: states and continuous state over time"
 
-    step = _nice_step(end)
-    grid = etree.SubElement(svg, "g", stroke="#dddddd")
-    t = 0.0
-    while t <= end + 1e-9:
-        etree.SubElement(grid, "line", x1=_num(px(t)), y1=str(top), x2=_num(px(t)), y2=str(height - 24))
-        etree.SubElement(svg, "text", x=_num(px(t)), y=str(height - 10), **{"text-anchor": "middle"}).text = \
-            f"{_num(t)} s"
-        t += step
+    time_grid(svg, px, end, top, height)
 
     names = sorted({state for row in bands for _, _, state in row})
     colors = {name: PALETTE[i % len(PALETTE)] for i, name in enumerate(names)}

@@ -44,7 +44,9 @@ def register(sub) -> None:
                                               "deadlock: the task and resource instances involved, their "
                                               "phases and states, what each holds and waits for, the events "
                                               "that cannot occur and the shortest sequence of service events "
-                                              "leading there. Exit 0 when none is reachable, 3 when one is, "
+                                              "leading there; partial deadlocks too (task instances that "
+                                              "can never move again while the rest of the cell goes on). "
+                                              "Exit 0 when none is reachable, 3 when one is, "
                                               "4 when the search stopped at a limit before finding one.")
     analyze.add_argument("cell", help="cell.yaml")
     analyze.add_argument("--max-states", type=non_negative_int, default=1_000_000, metavar="N",

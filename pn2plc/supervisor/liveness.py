@@ -92,23 +92,28 @@ def blocked_forever(explored: ReachabilityResult, owners: dict,
     condensed = nx.condensation(graph)
     transition_index = explored.net.transition_index
     place_index = explored.net.place_index
-    owned = {label: (np.array(sorted(transition_index[t] for t in transitions if t in transition_index),
-                              dtype=np.int64),
+    owned = {label: ({transition_index[t] for t in transitions if t in transition_index},
                      sorted(place_index[p] for p in places if p in place_index))
              for label, (transitions, places) in owners.items()}
+    component = np.empty(explored.states, dtype=np.int64)
+    for node, data in condensed.nodes(data=True):
+        component[list(data["members"])] = node
+    terminal = np.array([condensed.out_degree(node) == 0 for node in range(len(condensed))], dtype=bool)
+    # the firings inside terminal components (every firing from one stays in it), by component; a component
+    # without any is a dead state: a total deadlock or a legal final state
+    inside = terminal[component[explored.src]]
+    pairs = np.unique(np.stack([component[explored.src[inside]], explored.transition[inside]]), axis=1)
+    fired: dict = {}
+    for node, t in pairs.T.tolist():
+        fired.setdefault(node, set()).add(t)
+    members: dict = {}
+    for state in np.flatnonzero(np.isin(component, list(fired))).tolist():  # breadth-first order
+        members.setdefault(int(component[state]), []).append(state)
     out = []
-    for component in condensed.nodes:
-        if condensed.out_degree(component):
-            continue
-        members = np.array(sorted(condensed.nodes[component]["members"]), dtype=np.int64)
-        first = int(members[0])
-        inside = np.isin(explored.src, members)
-        if not inside.any():  # a dead state: a total deadlock or a legal final state
-            continue
-        fired = set(np.unique(explored.transition[inside]).tolist())
-        marking = explored.markings[first]
+    for node, states in members.items():
+        marking = explored.markings[states[0]]
         blocked = tuple(label for label, (transitions, places) in owned.items()
-                        if any(marking[p] > 0 for p in places) and fired.isdisjoint(transitions.tolist()))
+                        if any(marking[p] > 0 for p in places) and fired[node].isdisjoint(transitions))
         if blocked:
-            out.append(PartialDeadlock(state=first, blocked=blocked, members=tuple(members.tolist())))
+            out.append(PartialDeadlock(state=states[0], blocked=blocked, members=tuple(states)))
     return sorted(out, key=lambda d: d.state)

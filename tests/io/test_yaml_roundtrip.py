@@ -233,7 +233,9 @@ def test_the_schema_accepts_both_styles(text):
     jsonschema.Draft202012Validator(net_schema()).validate(load_yaml_text(text).data)
 
 
-EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("**/*.yaml"))
+# The examples' nets (their cells and layouts are read by tests/cell and tests/warehouse).
+EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("**/net.yaml"))
+assert len(EXAMPLES) >= 2, EXAMPLES
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=[p.parent.name + "/" + p.name for p in EXAMPLES])

@@ -4,13 +4,16 @@ import json
 
 import networkx as nx
 import pytest
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 from cell.cell_texts import CIRCULAR_WAIT_BESIDE_A_LOOP, EXAMPLE_1, EXAMPLES, SHARED, TWO_JOBS_NO_RESTART
 from pn2plc.analysis.budget import MemoryBudget
 from pn2plc.analysis.reachability import explore
-from pn2plc.cell import read_cell_yaml
+from pn2plc.cell import parse_cell_yaml, read_cell_yaml
 from pn2plc.cell.build import build_cell
 from pn2plc.cell.deadlocks import find_deadlocks, task_owners, unfinished_phase_places
+from pn2plc.cell.generator import random_cell_yaml
 from pn2plc.cell.prevention import COVERING, SIPHONS, prevent_deadlocks
 from pn2plc.cli import main
 
@@ -22,8 +25,8 @@ def _built(text, tmp_path):
 
 
 def _stuck_by_brute_force(explored, owners):
-    """state -> the owners in an unfinished place that never fire again from it, found by a plain
-    descendant search from every state (no strongly connected components)."""
+    """(state -> the owners in an unfinished place that never fire again from it, state -> the states
+    reachable from it), found by a plain descendant search from every state (no components)."""
     graph = nx.DiGraph()
     graph.add_nodes_from(range(explored.states))
     names = explored.net.transition_names
@@ -32,14 +35,14 @@ def _stuck_by_brute_force(explored, owners):
         graph.add_edge(s, d)
         fired_from.setdefault(s, set()).add(names[t])
     index = explored.net.place_index
-    out = {}
+    stuck, later = {}, {}
     for state in range(explored.states):
-        later = nx.descendants(graph, state) | {state}
-        fired = set().union(*(fired_from.get(s, set()) for s in later))
+        later[state] = nx.descendants(graph, state) | {state}
+        fired = set().union(*(fired_from.get(s, set()) for s in later[state]))
         marking = explored.markings[state]
-        out[state] = {label for label, (transitions, places) in owners.items()
-                      if any(marking[index[p]] for p in places) and fired.isdisjoint(transitions)}
-    return out
+        stuck[state] = {label for label, (transitions, places) in owners.items()
+                        if any(marking[index[p]] for p in places) and fired.isdisjoint(transitions)}
+    return stuck, later
 
 
 def test_the_circular_wait_beside_a_loop_is_reported(tmp_path, capsys):
@@ -62,23 +65,43 @@ def test_the_circular_wait_beside_a_loop_is_reported(tmp_path, capsys):
     assert document["deadlock_free"] is False and document["deadlocks"][0]["kind"] == "partial"
 
 
+def _agrees_with_the_descendant_search(built, explored):
+    stuck, later = _stuck_by_brute_force(explored, task_owners(built))
+    dead = set(explored.deadlock_states.tolist())
+    report = find_deadlocks(built)
+    reported = {d.state: {t.label for t in d.tasks} for d in report.deadlocks}
+    partial = [d for d in report.deadlocks if d.partial]
+    for d in partial:  # a live state, whose blocked instances are exactly those stuck there for good
+        assert d.state not in dead and {t.label for t in d.tasks} == stuck[d.state]
+        assert len(d.sequence) == len(explored.sequence_to(d.state))  # a shortest way there
+    assert all(d.state in dead for d in report.deadlocks if not d.partial)
+    # every set of instances stuck for good in some state is blocked in a reported deadlock it can reach
+    for state, labels in stuck.items():
+        if labels:
+            assert any(labels <= reported[r] for r in later[state] if r in reported), (state, labels)
+    return partial
+
+
 @pytest.mark.parametrize("text", [CIRCULAR_WAIT_BESIDE_A_LOOP, EXAMPLE_1, SHARED, TWO_JOBS_NO_RESTART])
 def test_partial_deadlocks_agree_with_a_descendant_search(text, tmp_path):
     built = _built(text, tmp_path)
-    explored = explore(built.net, max_states=100_000, check_unbounded=False)
-    stuck = _stuck_by_brute_force(explored, task_owners(built))
-    dead = set(explored.deadlock_states.tolist())
-    report = find_deadlocks(built)
-    partial = [d for d in report.deadlocks if d.partial]
-    # the cell has a partial deadlock exactly when some live state has an instance stuck for good
-    assert bool(partial) == any(stuck[s] for s in stuck if s not in dead)
-    for d in partial:
-        assert {t.label for t in d.tasks} == stuck[d.state]
-        # the sequence explained is a shortest one into that state
-        assert len(d.sequence) == len(explored.sequence_to(d.state))
-    for d in report.deadlocks:
-        if not d.partial:
-            assert d.state in dead
+    partial = _agrees_with_the_descendant_search(built, explore(built.net, max_states=100_000,
+                                                                check_unbounded=False))
+    assert bool(partial) == (text is CIRCULAR_WAIT_BESIDE_A_LOOP)
+
+
+random_cells = st.builds(
+    lambda k, m, v, seed, ti: random_cell_yaml(k, m, v, seed=seed, max_count=2, task_instances=ti),
+    st.integers(1, 3), st.integers(1, 3), st.integers(1, 2), st.integers(0, 10_000), st.integers(1, 2))
+
+
+@settings(max_examples=15)
+@given(random_cells)
+def test_random_cells_partial_deadlocks_agree_with_a_descendant_search(text):
+    built = build_cell(parse_cell_yaml(text, "random.yaml"))
+    explored = explore(built.net, max_states=600, check_unbounded=False)
+    assume(explored.complete)
+    _agrees_with_the_descendant_search(built, explored)
 
 
 def test_the_thesis_case_keeps_its_one_deadlock():
@@ -94,7 +117,7 @@ def test_siphon_control_frees_t1_and_t2_while_t3_runs(tmp_path):
     assert prevention.deadlock_free and prevention.complete and prevention.constraints
     supervised = explore(prevention.supervised, max_states=100_000, check_unbounded=False)
     assert supervised.complete and supervised.deadlock_states.size == 0
-    assert not any(_stuck_by_brute_force(supervised, owners).values())
+    assert not any(_stuck_by_brute_force(supervised, owners)[0].values())
     # every task keeps working: each instance fires in the supervised state space
     fired = {supervised.net.transition_names[t] for t in set(supervised.transition.tolist())}
     assert all(transitions & fired for transitions, _ in owners.values())

@@ -193,9 +193,10 @@ def test_unfolding_equals_direct_coloured_simulation(text):
     assert {_marking(built, s) for s in seen} == states
     assert edges == net_edges
     report = find_deadlocks(built, max_states=MAX_STATES)
-    assert len(report.deadlocks) + report.terminations == len(dead)
+    total = [d for d in report.deadlocks if not d.partial]  # partial ones: tests/cell/test_cell_partial.py
+    assert len(total) + report.terminations == len(dead)
     blocked = {frozenset((t, i, p) for t, i, p, _ in s[1] if built.cell.block(t).rows) for s in dead}
-    assert {frozenset((v.task, v.instance, v.phase) for v in d.tasks) for d in report.deadlocks} <= blocked
+    assert {frozenset((v.task, v.instance, v.phase) for v in d.tasks) for d in total} <= blocked
 
 
 def test_generated_cells_deadlock_and_are_reported():

@@ -73,10 +73,12 @@ class Prevention:
     complete: bool = True  # False: a search stopped at the state limit or the memory budget
     method: str = SIPHONS
     history: list = field(default_factory=list)
+    partial_checked: bool = False  # the proof covers partial deadlocks too (owners were given)
 
     def to_dict(self) -> dict:
         return {"complete": self.complete, "method": _METHOD_TEXT[self.method],
-                "deadlock_free": self.deadlock_free, "reason": self.reason, "rounds": self.rounds,
+                "deadlock_free": self.deadlock_free, "partial_deadlocks_checked": self.partial_checked,
+                "reason": self.reason, "rounds": self.rounds,
                 "constraints": [{"name": c.name, "expr": c.text} for c in self.constraints],
                 "siphons": [sorted(s) for s in self.siphons],
                 "permissiveness": {"plant_states": self.plant_states, "live_states": self.live_states,
@@ -95,7 +97,8 @@ class Prevention:
         if self.method == COVERING:
             lines.extend(f"  {c.name}: {c.text}" for c in self.constraints)
         if self.deadlock_free:
-            lines.append(f"  proven on the state space: no reachable deadlock ({self.supervised_states} states, "
+            kinds = "no reachable deadlock, total or partial" if self.partial_checked else "no reachable deadlock"
+            lines.append(f"  proven on the state space: {kinds} ({self.supervised_states} states, "
                          f"{self.rounds} round(s))")
         else:
             lines.append(f"  not proven: {self.reason}")
@@ -189,6 +192,7 @@ def prevent_deadlocks(plant: PetriNet, *, method: str = SIPHONS, max_states: int
             pass
         else:
             result.deadlock_free = True
+            result.partial_checked = bool(owners)
             result.supervised_states = final.states
         if result.deadlock_free and plant_result.complete:
             _permissiveness(result, plant, plant_result, final, _terminal(plant_result, unfinished))

@@ -134,7 +134,8 @@ def test_supervise_does_not_claim_a_proof_over_a_partial_deadlock(tmp_path, caps
             "blocked forever while the rest goes on") in text
     assert not output.exists() and not (tmp_path / "supervised.map.json").exists()
     assert main(["cell", "supervise", str(tmp_path / "cell.yaml"), "-o", str(output)]) == 0
-    assert "proven on the state space" in capsys.readouterr().out and output.exists()
+    assert "proven on the state space: no reachable deadlock, total or partial" in capsys.readouterr().out
+    assert output.exists()
 
 
 def test_partial_deadlocks_respect_the_memory_budget(tmp_path):

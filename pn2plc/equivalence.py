@@ -26,7 +26,6 @@ from typing import Mapping, Sequence
 from pn2plc.errors import Pn2plcError
 from pn2plc.semantics import ReferenceEngine, ScanRecord
 
-STUB_HEADER = "(* Interface-only stand-in for an FB type the net uses but pn2plc does not ship. *)\n"
 
 
 @dataclass(frozen=True)
@@ -211,41 +210,12 @@ def read_artefact(folder) -> tuple[dict, dict[str, bytes]]:
 # --- external FB types ------------------------------------------------------------
 
 def external_stubs(plan) -> dict[str, bytes]:
-    """One interface-only FUNCTION_BLOCK per external FB type of the plan: the
-    pins the program's header promises, each with one concrete type."""
-    from pn2plc.codegen.fb_interface import enumerated_types, external_interfaces, stand_in_bases
+    """One interface-only file per external FB type (and enumerated type) of the plan, for the
+    embedded runtime: the stand-ins of :mod:`pn2plc.codegen.stand_ins`, with EXTENDS."""
+    from pn2plc.codegen.stand_ins import stand_in_texts
 
-    interfaces = external_interfaces(plan)
-    bases = stand_in_bases(interfaces)
-    by_type = {fb.type.upper(): fb for fb in interfaces}
-
-    def inherited(name: str) -> set:
-        """Pins a stand-in's base chain declares already (a derived FB may not redeclare them)."""
-        out: set = set()
-        base = bases.get(name.upper())
-        while base is not None:
-            fb = by_type.get(base.upper())
-            if fb is not None:
-                out |= set(fb.inputs) | set(fb.outputs)
-            base = bases.get(base.upper())
-        return out
-
-    files = {f"external_{name}.st": (STUB_HEADER.replace("an FB type", "an enumerated type")
-                                     + f"TYPE {name} : ({', '.join(values)});\nEND_TYPE\n").encode()
-             for name, values in sorted(enumerated_types(interfaces).items())}
-    for fb in sorted(interfaces, key=lambda fb: fb.type):
-        base = bases.get(fb.type.upper())
-        lines = [STUB_HEADER + f"FUNCTION_BLOCK {fb.type}" + (f" EXTENDS {base}" if base else "")]
-        have = inherited(fb.type)
-        for section, pins in (("VAR_INPUT", fb.inputs), ("VAR_OUTPUT", fb.outputs)):
-            own = [pin for key, pin in pins.items() if key not in have]
-            if own:
-                lines.append(section)
-                lines += [f"    {pin.name} : {pin.concrete_type};" for pin in own]
-                lines.append("END_VAR")
-        lines.append("END_FUNCTION_BLOCK\n")
-        files[f"external_{fb.type}.st"] = "\n".join(lines).encode()
-    return files
+    return {f"external_{name}.st": f"{text}\n".encode()
+            for name, text in stand_in_texts(plan, "embedded runtime", extends=True).items()}
 
 
 # --- verification ------------------------------------------------------------------

@@ -15,26 +15,49 @@ MARK = "(* pn2plc stand-in: interface only, replace with the real FB type *)"
 CALLS = "PN_CALLS"  # the stand-in's one statement counts its calls (an ed. 2 FB needs a body)
 
 
-def stand_in_texts(plan: NetPlan, target: str) -> dict[str, str]:
-    """{type name: ST text} of the enumerated types, then the FB types, in name order."""
+def stand_in_texts(plan: NetPlan, target: str, *, extends: bool = False) -> dict[str, str]:
+    """{type name: ST text} of the enumerated types, then the FB types, in name order.
+
+    ``extends``: a pin bound to instances of several types gets their common base as a
+    stand-in that the others EXTEND (ed. 3, for the embedded runtime); without it (ed. 2)
+    such a pin is refused, and each stand-in's body counts its calls (an ed. 2 FB needs one)."""
     interfaces = external_interfaces(plan)
-    if stand_in_bases(interfaces):
+    bases = stand_in_bases(interfaces)
+    if bases and not extends:
         pin = next(p for fb in interfaces for p in fb.inputs.values() if len(p.pointees) > 1)
         raise Pn2plcError(f"the {target} target cannot write stand-ins for pin {pin.name} bound to "
                           f"instances of different types ({', '.join(pin.pointees)}): IEC 61131-3 ed. 2 "
                           f"has no EXTENDS")
+    by_type = {fb.type.upper(): fb for fb in interfaces}
+
+    def inherited(name: str) -> set:
+        """Pins a stand-in's base chain declares already (a derived FB may not redeclare them)."""
+        out: set = set()
+        base = bases.get(name.upper())
+        while base is not None:
+            fb = by_type.get(base.upper())
+            if fb is not None:
+                out |= set(fb.inputs) | set(fb.outputs)
+            base = bases.get(base.upper())
+        return out
+
     texts = {name: f"TYPE\n    {name} : ({', '.join(values)});\nEND_TYPE"
              for name, values in sorted(enumerated_types(interfaces).items())}
     for fb in sorted(interfaces, key=lambda fb: fb.type.upper()):
-        lines = [MARK, f"FUNCTION_BLOCK {fb.type}"]
+        base = bases.get(fb.type.upper())
+        lines = [MARK, f"FUNCTION_BLOCK {fb.type}" + (f" EXTENDS {base}" if base else "")]
+        have = inherited(fb.type)
         for section, pins in (("VAR_INPUT", fb.inputs), ("VAR_OUTPUT", fb.outputs)):
-            if pins:
+            own = [pin for key, pin in pins.items() if key not in have]
+            if own:
                 lines.append(section)
-                lines += [f"    {pin.name} : {pin.concrete_type};" for pin in pins.values()]
+                lines += [f"    {pin.name} : {pin.concrete_type};" for pin in own]
                 lines.append("END_VAR")
-        calls, taken = CALLS, set(fb.inputs) | set(fb.outputs)  # pin keys are upper case
-        while calls in taken:
-            calls += "_"
-        lines += ["VAR", f"    {calls} : UDINT;", "END_VAR", f"{calls} := {calls} + 1;", "END_FUNCTION_BLOCK"]
+        if not extends:
+            calls, taken = CALLS, set(fb.inputs) | set(fb.outputs)  # pin keys are upper case
+            while calls in taken:
+                calls += "_"
+            lines += ["VAR", f"    {calls} : UDINT;", "END_VAR", f"{calls} := {calls} + 1;"]
+        lines.append("END_FUNCTION_BLOCK")
         texts[fb.type] = "\n".join(lines)
     return texts

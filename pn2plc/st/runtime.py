@@ -234,8 +234,8 @@ class Runtime:
             try:
                 batch(self.instance, inputs.values())
                 return
-            except Exception:  # noqa: BLE001 - replayed below, where write() says what was wrong
-                pass
+            except (TypeError, ValueError, OverflowError, StError):  # a bad value: replayed below,
+                pass  # where write() names the path and says what was wrong
         for name, value in inputs.items():
             self.write(name, value)
 

@@ -8,25 +8,24 @@ included; its peak memory is the child's own VmHWM, and its CPU time is
 printed next to the wall time (the steadier figure on a busy machine). Targets: the 10k net in
 under 5 s for every target/style, and 100k/10k time ratio under 12.
 
-Measured on 2 cores (CPU seconds), --max-memory 2GiB, every run DINT (the net is unbounded:
-the LP proves nothing, the explicit search stops at its eighth of the budget):
+Measured on 2 cores (CPU seconds, a quiet machine), --max-memory 2GiB, every run DINT (the net
+is unbounded: the LP proves nothing, the explicit search stops at its eighth of the budget):
 
     transitions  target/style     cpu s  peak RSS
-          1,000  all five     1.8-2.1   286MiB
-         10,000  st/flat         4.61   440MiB
-         10,000  st/oop          4.80   440MiB
-         10,000  plcopen/flat    4.98   440MiB
-         10,000  codesys/flat    5.19   440MiB
-         10,000  codesys/oop     5.43   440MiB
-        100,000  st/flat        48.4    1.4GiB
-        100,000  codesys/oop    50.9    1.7GiB
+          1,000  st/flat, codesys/oop  1.8   282MiB
+         10,000  st/oop          3.39   436MiB
+         10,000  st/flat         3.87   436MiB
+         10,000  plcopen/flat    3.87   436MiB
+         10,000  codesys/oop     4.39   436MiB
+         10,000  codesys/flat    4.46   436MiB
+        100,000  st/flat        24.4    1.4GiB
+        100,000  codesys/oop    33.3    1.8GiB
 
-100k/10k CPU ratio: 10.5 (st/flat), 9.4 (codesys/oop); target < 12. The 10k target of
-5 s is not met reliably: later runs on the same machine gave 5.0-6.1 s (the machine varies
-by 15-20%), and codesys/oop is over it in every run. Where the 10k run's time
-goes: composing net.yaml (libyaml) about 1 s, the model and its validation about 1 s,
-the bound analysis 0.3-0.5 s, code generation and the XML emitter the rest; mapping.json
-(an indented JSON dump, which Python writes without its C encoder) about 0.5 s.
+100k/10k CPU ratio: 6.3 (st/flat), 7.6 (codesys/oop); target < 12. Before December 2026
+the 10k net took 4.6-6.1 s: most of the difference is Python's cyclic garbage collector,
+which rescanned the growing YAML node tree and model on every full collection (composing
+the 1.2 MB net.yaml: 1.56 s with it on, 0.45 s paused); reading a net and generating its
+code now pause it (pn2plc.gc_pause). The machine varies by 15-20% between runs.
 
 Run: python bench/bench_generate_memory.py [--sizes 1000,10000,100000] [--max-memory 2GiB]
      [--no-analysis] [--variants st/flat,codesys/oop] [--cap 8GiB]  (--cap: address-space limit of each child)

@@ -9,9 +9,7 @@ with the reference engine."""
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import json
-import os
 import re
 import subprocess
 from pathlib import Path
@@ -153,18 +151,10 @@ def test_the_oop_style_is_refused_and_nothing_is_written(tmp_path, capsys):
 # --- matiec ----------------------------------------------------------------------------
 
 def iec2c() -> Path:
-    """matiec's iec2c: PN2PLC_MATIEC, else the build cached from the test tools' tarball."""
-    where = os.environ.get("PN2PLC_MATIEC")
-    if not where:
-        tarball = ROOT.parent / "shared" / "tools" / "matiec-6bb2c33.tar.gz"
-        if not tarball.is_file():
-            pytest.skip(f"no matiec: {tarball.parent} (the test tools) is absent and PN2PLC_MATIEC is not set")
-        digest = hashlib.sha256(tarball.read_bytes()).hexdigest()
-        where = Path.home() / ".cache" / "pn2plc-matiec" / digest / "matiec-6bb2c33"
-    binary = Path(where) / "iec2c"
-    if not binary.is_file():
-        pytest.skip(f"matiec is not built at {where}: run .ci/run or set PN2PLC_MATIEC")
-    return binary
+    """matiec's iec2c (see tests/support/tools.py for where it comes from)."""
+    from support.tools import matiec_folder
+
+    return matiec_folder() / "iec2c"
 
 
 def compile_with_matiec(project, folder: Path) -> str:

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import subprocess
 import sys
-import tarfile
 from pathlib import Path
 
 import pytest
@@ -53,12 +52,9 @@ def test_a_net_name_cannot_take_a_configuration_name():
 
 
 def test_beremiz_emits_the_configuration(tmp_path):
-    tarball = ROOT.parent / "shared" / "tools" / "beremiz-plcopen-9eb53af.tar.gz"
-    if not tarball.is_file():
-        pytest.skip(f"no Beremiz: {tarball.parent} (the test tools) is absent")
-    with tarfile.open(tarball) as archive:
-        archive.extractall(tmp_path, filter="data")
-    beremiz = next(p for p in tmp_path.iterdir() if p.is_dir())
+    from support.tools import beremiz_folder
+
+    beremiz = beremiz_folder(tmp_path / "beremiz")
     project = generate(reference_net(), target="plcopen", style="flat", dt_ms=20)
     xml, st = tmp_path / "cell.xml", tmp_path / "cell.st"
     xml.write_bytes(project.files["cell.xml"])

@@ -8,6 +8,7 @@ from importlib import resources
 
 from jsonschema import Draft202012Validator, validators
 
+from pn2plc.io.schema_check import EXPECTED_TYPES, describe_value
 from pn2plc.io.yamldoc import Document
 from pn2plc.model import did_you_mean
 
@@ -58,27 +59,11 @@ def _field(path) -> str:
     return text
 
 
-_EXPECTED = {"object": "a mapping", "array": "a list", "string": "text", "integer": "an integer",
-             "number": "a number", "boolean": "true or false"}
-
-
-def _describe(value) -> str:
-    if value is None:
-        return "nothing (null)"
-    if isinstance(value, bool):
-        return f"the boolean {str(value).lower()}"
-    if isinstance(value, (int, float)):
-        return f"the number {value!r}"
-    if isinstance(value, str):
-        return f"the text {value!r}"
-    return "a list" if isinstance(value, list) else "a mapping"
-
-
 def check_cell_schema(doc: Document) -> None:
     """Raise the first problem (in file order) as a located Pn2plcError."""
     if not isinstance(doc.data, dict):
         raise doc.error(f"a cell file is a mapping with 'resources', 'tasks' and 'instances', "
-                        f"not {_describe(doc.data)}")
+                        f"not {describe_value(doc.data)}")
     errors = list(_validator().iter_errors(doc.data))
     if not errors:
         return
@@ -103,7 +88,8 @@ def check_cell_schema(doc: Document) -> None:
         message = f"{prefix}missing key '{missing[0]}'"
     elif kind == "type":
         expected = error.validator_value if isinstance(error.validator_value, list) else [error.validator_value]
-        message = f"{prefix}expected {' or '.join(_EXPECTED.get(e, e) for e in expected)}, not {_describe(value)}"
+        names = " or ".join(EXPECTED_TYPES.get(e, e) for e in expected)
+        message = f"{prefix}expected {names}, not {describe_value(value)}"
     elif kind == "enum":
         options = [str(o) for o in error.validator_value]
         message = f"{prefix}unknown value {value!r}{did_you_mean(str(value), options)}; " \

@@ -101,7 +101,7 @@ def style_of(data) -> str:
 def check_schema(doc: Document) -> str:
     """Validate ``doc``; return its style or raise the first located problem."""
     if not isinstance(doc.data, dict):
-        raise doc.error(f"a net file is a mapping with 'places' and 'transitions', not {_describe(doc.data)}")
+        raise doc.error(f"a net file is a mapping with 'places' and 'transitions', not {describe_value(doc.data)}")
     style = style_of(doc.data)
     if _fast_validator(style)(doc.data):
         return style
@@ -148,11 +148,11 @@ def _extra_keys(error) -> list:
     return [k for k in error.instance if k not in allowed]
 
 
-_EXPECTED = {"object": "a mapping", "array": "a list", "string": "text", "integer": "an integer",
+EXPECTED_TYPES = {"object": "a mapping", "array": "a list", "string": "text", "integer": "an integer",
              "boolean": "true or false", "null": "nothing", "number": "a number"}
 
 
-def _describe(value) -> str:
+def describe_value(value) -> str:
     if value is None:
         return "nothing (null)"
     if isinstance(value, bool):
@@ -200,8 +200,8 @@ def _located(doc: Document, error, style: str):
     elif kind == "type":
         expected = error.validator_value
         expected = expected if isinstance(expected, list) else [expected]
-        names = " or ".join(_EXPECTED.get(e, e) for e in expected if e != "null")
-        message = f"{prefix}expected {names}, not {_describe(value)}"
+        names = " or ".join(EXPECTED_TYPES.get(e, e) for e in expected if e != "null")
+        message = f"{prefix}expected {names}, not {describe_value(value)}"
         if isinstance(value, bool) and "string" in expected:
             node = doc.node(path)
             raw = getattr(node, "value", str(value).lower())

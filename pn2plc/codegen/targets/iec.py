@@ -25,7 +25,8 @@ from dataclasses import replace
 
 from pn2plc.codegen.printer import StPrinter
 from pn2plc.codegen.statements import Here, If
-from pn2plc.codegen.targets.base import CONFIGURATION_NAMES, Target, configuration_of, register
+from pn2plc.codegen.targets.base import configuration_of, register
+from pn2plc.codegen.targets.plcopen import Plcopen
 from pn2plc.errors import Pn2plcError
 
 
@@ -44,19 +45,13 @@ class IecPrinter(StPrinter):
 
 
 @register
-class Iec(Target):
+class Iec(Plcopen):
+    """The plcopen target's dialect (ed. 2, REF_TO, one TON per timer, a configuration), as one .st file."""
+
     name = "iec"
     help = "one plain IEC 61131-3 .st file with its configuration (flat style only; matiec compiles it)"
-    oop = False
-    pointer_operator = "REF"
-    pointer_type = "REF_TO"
-    pointer_initialisers = False
-    fb_arrays = False
-    vendor_pins = False
-    service_form = None
     container = "st-file"
-    configuration = True
-    reserved = tuple(CONFIGURATION_NAMES.values())
+    identifier_limit = None  # matiec documents none
 
     @classmethod
     def printer(cls):

@@ -23,6 +23,9 @@ class Target:
     oop: ClassVar[bool] = True  # methods, interfaces, EXTENDS, POINTER TO: the oop style is possible
     pointer_operator: ClassVar[str] = "ADR"  # how a pointer binding takes an instance's address
     pointer_type: ClassVar[str] = "POINTER TO"  # how a pointer pin is typed (REF_TO in ed. 3)
+    bindings: ClassVar[str] = "pointer"  # pointer | in_out: how an instance binding (FIL1: {silo: S1})
+    #                            is written: a pointer pin set to the bound instance's address, or a
+    #                            VAR_IN_OUT of the bound FB type passed at every call of the FB that binds
     pointer_initialisers: ClassVar[bool] = True  # pointer bindings may sit in instance initialisers;
     #                                              else the program assigns them every scan
     fb_arrays: ClassVar[bool] = True  # ARRAY OF <FB type>; else one TON variable per timed transition

@@ -53,10 +53,14 @@ def first_met_bad(plant, legal: np.ndarray) -> np.ndarray:
 def separating_constraints(plant, legal: np.ndarray, *, prefix: str = "mp",
                            max_coefficient: int = MAX_COEFFICIENT) -> list[Constraint]:
     markings = plant.markings.astype(np.int64)
-    varying = np.flatnonzero(markings[legal].min(axis=0) != markings.max(axis=0))
+    good_rows, bad_rows = markings[legal], markings[first_met_bad(plant, legal)]
+    # only a place constant over the legal AND the first-met bad markings is useless to a constraint; one
+    # constant over the legal ones alone may be the very place that tells a bad marking apart
+    both = np.concatenate([good_rows, bad_rows])
+    varying = np.flatnonzero(np.ptp(both, axis=0)) if both.shape[0] else np.zeros(0, dtype=np.int64)
     names = [plant.net.place_names[i] for i in varying]
-    good = np.unique(markings[legal][:, varying], axis=0)
-    bad = np.unique(markings[first_met_bad(plant, legal)][:, varying], axis=0)
+    good = np.unique(good_rows[:, varying], axis=0)
+    bad = np.unique(bad_rows[:, varying], axis=0)
     chosen: list[tuple[np.ndarray, int]] = []
     left = list(range(bad.shape[0]))
     while left:

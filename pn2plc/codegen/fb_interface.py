@@ -25,11 +25,11 @@ WIDTH = 110  # header lines are wrapped to stay readable in an editor
 @dataclass
 class Pin:
     name: str  # as first written
-    kind: str  # request | pointer | parameter | output
+    kind: str  # request | pointer | in_out | parameter | output
     roles: list = field(default_factory=list)  # what the program does with it
     types: list = field(default_factory=list)  # IEC types the program relies on (generic for numbers)
     details: list = field(default_factory=list)  # which instance/transition uses the pin, and how
-    pointees: list = field(default_factory=list)  # pointer pins: the FB types of the bound instances
+    pointees: list = field(default_factory=list)  # pointer and in_out pins: the FB types of the bound instances
     wide: bool = False  # an integer parameter beyond DINT
     enum_values: list = field(default_factory=list)  # an enumerated parameter: the values the net gives
 
@@ -55,7 +55,7 @@ class Pin:
 class FbInterface:
     type: str
     instances: list = field(default_factory=list)  # IEC names of the instances of this type
-    inputs: dict = field(default_factory=dict)  # PIN (upper case) -> Pin
+    inputs: dict = field(default_factory=dict)  # PIN (upper case) -> Pin, VAR_IN_OUT pins (kind in_out) too
     outputs: dict = field(default_factory=dict)  # PIN (upper case) -> Pin
 
 
@@ -80,7 +80,13 @@ def external_interfaces(plan: NetPlan) -> list[FbInterface]:
             _use(fb.inputs, pin, "request", "request: TRUE in the scan its transition fires", "BOOL",
                  fired_by[request], element)
         for pin, value in inst.bindings:
-            if pin in inst.pointers:
+            if pin in inst.in_outs:
+                target = inst.in_outs[pin]
+                used = _use(fb.inputs, pin, "in_out", IN_OUT_ROLE, type_of[target], f"{inst.name}: {target}",
+                            element)
+                if type_of[target] not in used.pointees:
+                    used.pointees.append(type_of[target])
+            elif pin in inst.pointers:
                 target = inst.pointers[pin]
                 used = _use(fb.inputs, pin, "pointer", f"pointer to the bound instance, {how}",
                             f"{plan.pointer_type} {type_of[target]}", f"{inst.name}: {target}", element)
@@ -103,6 +109,16 @@ def external_interfaces(plan: NetPlan) -> list[FbInterface]:
             raise ModelError(f"FB type {fb.type}: '{fb.inputs[min(clash)].name}' is an input of one instance and "
                              f"an output the net reads of another", element=element)
     return list(found.values())
+
+
+IN_OUT_ROLE = "the bound instance, passed by the program at every call of the FB"
+
+
+def sections(fb: FbInterface) -> tuple:
+    """(VAR_INPUT, VAR_IN_OUT, VAR_OUTPUT) with their pins, as the contract and the stand-ins declare them."""
+    return (("VAR_INPUT", {k: p for k, p in fb.inputs.items() if p.kind != "in_out"}),
+            ("VAR_IN_OUT", {k: p for k, p in fb.inputs.items() if p.kind == "in_out"}),
+            ("VAR_OUTPUT", fb.outputs))
 
 
 def output_uses(plan: NetPlan) -> dict[str, list]:
@@ -137,7 +153,7 @@ def _use(pins: dict, name: str, kind: str, role: str, iec_type: str, detail: str
     if detail and detail not in pin.details:
         pin.details.append(detail)
     if iec_type not in pin.types:
-        if kind == "pointer" or not pin.types:
+        if kind in ("pointer", "in_out") or not pin.types:
             pin.types.append(iec_type)
         elif _common_type(iec_type, pin.types[0]):
             pin.types = [_common_type(iec_type, pin.types[0])]
@@ -165,7 +181,7 @@ def interface_lines(interfaces: list[FbInterface]) -> list[str]:
     lines = ["External FB types: not generated; the project must provide them with at least these pins."]
     for fb in interfaces:
         lines.append(f"  FUNCTION_BLOCK {fb.type} (instances {', '.join(fb.instances)})")
-        for kind, pins in (("VAR_INPUT", fb.inputs), ("VAR_OUTPUT", fb.outputs)):
+        for kind, pins in sections(fb):
             for pin in pins.values():
                 lines += textwrap.wrap(pin.text(kind), WIDTH, initial_indent="    ", subsequent_indent="        ",
                                        break_on_hyphens=False)
@@ -175,7 +191,7 @@ def interface_lines(interfaces: list[FbInterface]) -> list[str]:
 
 
 def stand_in_bases(interfaces: list[FbInterface]) -> dict[str, str]:
-    """FB type -> base type for stand-ins, so that a pointer pin bound to instances of
+    """FB type -> base type for stand-ins, so that a pointer (or in_out) pin bound to instances of
     several types accepts them all (the header asks the real types for the same)."""
     external = {fb.type.upper() for fb in interfaces}
     bases: dict[str, str] = {}
@@ -234,5 +250,5 @@ def standard_lines(plan: NetPlan) -> list[str]:
     return ["Standard FBs:"] + lines if lines else []
 
 
-__all__ = ["Pin", "FbInterface", "external_interfaces", "interface_lines", "stand_in_bases", "enumerated_types",
+__all__ = ["Pin", "FbInterface", "external_interfaces", "interface_lines", "sections", "IN_OUT_ROLE", "stand_in_bases", "enumerated_types",
            "standard_lines"]

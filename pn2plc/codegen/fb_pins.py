@@ -86,6 +86,21 @@ class FbPins:
                 f"({', '.join(names)})")
 
 
+IN_OUT_SUFFIX = "_IO"
+
+
+def in_out_pin(key: str, scope_names) -> str:
+    """The VAR_IN_OUT pin of a binding ``key: INSTANCE`` on a target whose bindings are in_out:
+    the key in upper case (``silo`` -> ``SILO``), with ``_IO`` appended while that is a
+    project-scope name (an FB type, the program, the net library's POUs, the configuration's
+    names; upper case in ``scope_names``): a parameter may not take a type's name (matiec refuses
+    ``SILO : SILO``), so the silo net's pin is ``SILO_IO : SILO``."""
+    pin = key.upper()
+    while pin in scope_names:
+        pin += IN_OUT_SUFFIX
+    return pin
+
+
 def has_pin(names, pin: str) -> bool:
     return any(n.upper() == pin.upper() for n in names)
 
@@ -105,4 +120,4 @@ def type_words(literal: Literal) -> str:
     return words.get(literal.type, f"a {literal.type}")
 
 
-__all__ = ["FbPins", "has_pin", "fits", "type_words"]
+__all__ = ["FbPins", "has_pin", "in_out_pin", "IN_OUT_SUFFIX", "fits", "type_words"]

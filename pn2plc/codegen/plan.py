@@ -12,7 +12,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from pn2plc.codegen.fb_pins import FbPins, has_pin
+from pn2plc.codegen.fb_pins import FbPins, has_pin, in_out_pin
 from pn2plc.codegen.literals import LiteralError, parameter_literal
 from pn2plc.codegen.names import Namer, comment_text, is_valid_identifier, sanitize
 from pn2plc.codegen.standard_fbs import StandardFb, standard_fb
@@ -68,6 +68,8 @@ class InstancePlan:
     initial: str | None  # '(PTSILO := ADR(S1), T_MIX := T#15s)'
     bindings: list  # [(input pin, value text)]
     pointers: dict = field(default_factory=dict)  # input pin -> IEC name of the instance it points to
+    in_outs: dict = field(default_factory=dict)  # VAR_IN_OUT pin -> IEC name of the bound instance (passed
+    #                                              at every call; targets whose bindings are in_out)
     requests: list = field(default_factory=list)  # [(pin, request variable)]
     call: str = "event"  # event | always | never
     has_nservices: bool = True
@@ -218,6 +220,7 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
 
         target = get(DEFAULT)
     address_operator = target.pointer_operator
+    in_out = target.bindings == "in_out"
     library = library or {}
     instances_spec = dict(net.instances or {})
     namer = Namer(PROGRAM_RESERVED + (timer_names(net) if target.scalar_timers() else ()) + LIBRARY_NAMES
@@ -248,6 +251,9 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
                                target.vendor_pins) for original, spec in instances_spec.items()}
     # FB instances first: their names appear in request/event paths the user wrote.
     inst_names: dict[str, str] = {original: namer.unique(original, "FB") for original in instances_spec}
+    # project-scope names an FB's pin may not take (ed. 2 compilers such as matiec refuse SILO : SILO)
+    scope_names = frozenset(name.upper() for name in (*fb_types, prog, *LIBRARY_NAMES, *target.reserved))
+    bound_types: dict[tuple, tuple] = {}  # (FB type, VAR_IN_OUT pin) -> (instance, bound instance, its type)
 
     n_t = len(net.transitions)
 
@@ -349,7 +355,7 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
         lib = None if standard else library.get(fb_type.upper())
         pin_map = (lib or {}).get("bindings", {})
         call = "always" if standard else "event" if inst_requests[original] else "never"
-        bindings, pointers, literals = [], {}, {}
+        bindings, pointers, in_outs, literals = [], {}, {}, {}
         for key, value in spec.items():
             if key == "type":
                 continue
@@ -366,12 +372,22 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
                 if standard:
                     raise ModelError(f"'{key}: {value}': a standard FB ({fb_type}) has no pointer inputs",
                                      element=element, key=(key,))
-                pin = pin_map.get(key) or (key if key.isupper() else "PT" + key.upper())
+                if in_out:
+                    pin = pin_map.get(key) or in_out_pin(key, scope_names)
+                    _check_one_bound_type(bound_types, target, fb_type, pin, original, value,
+                                          _type_of(instances_spec[value]), key)
+                else:
+                    pin = pin_map.get(key) or (key if key.isupper() else "PT" + key.upper())
                 if lib is not None and not has_pin(lib["inputs"], pin):
-                    missing = pins.missing(pin, "input", "a pointer binding sets one of its inputs")
+                    missing = pins.missing(pin, "input", f"a{'n in_out' if in_out else ' pointer'} binding sets "
+                                                         f"one of its inputs")
                     raise ModelError(f"'{key}: {value}': {missing}", element=element, key=(key,))
-                text = f"{address_operator}({inst_names[value]})"
-                pointers[pin] = inst_names[value]
+                if in_out:
+                    text = inst_names[value]
+                    in_outs[pin] = inst_names[value]
+                else:
+                    text = f"{address_operator}({inst_names[value]})"
+                    pointers[pin] = inst_names[value]
             else:
                 try:
                     literal = parameter_literal(value)
@@ -394,7 +410,8 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
             bindings.append((pin, text, key))
         _check_pin_uses(original, call, bindings, inst_requests[original], set(read_pins.get(original, {})))
         bindings = [(pin, text) for pin, text, _key in bindings]
-        in_initialiser = [(p, v) for p, v in bindings if target.pointer_initialisers or p not in pointers]
+        in_initialiser = [(p, v) for p, v in bindings
+                          if p not in in_outs and (target.pointer_initialisers or p not in pointers)]
         initial = "(" + ", ".join(f"{p} := {v}" for p, v in in_initialiser) + ")" if in_initialiser else None
         outputs = (lib or {}).get("outputs")
         holds = []
@@ -405,7 +422,7 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
                     holds.append((pin, hold_count))
         instances.append(InstancePlan(
             name=inst_names[original], original=original, type=fb_type, initial=initial, bindings=bindings,
-            pointers=pointers, requests=inst_requests[original], call=call,
+            pointers=pointers, in_outs=in_outs, requests=inst_requests[original], call=call,
             has_nservices=not standard and (("NSERVICES" in outputs) if outputs is not None else True),
             external=lib is None and not standard, literals=literals, standard=standard, holds=holds,
             releases=list(read_pins.get(original, {}).values()) if standard else []))
@@ -456,6 +473,19 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
         group_of=group_of, consumers=consumers, timer_index=timer_index, on_rise=on_rise, on_fall=on_fall,
         hold_count=hold_count, namer=namer, pointers_in_body=not target.pointer_initialisers,
         pointer_type=target.pointer_type, scalar_timers=target.scalar_timers(), switched=frozenset(p for p in range(len(net.places)) if is_switched(net, p)))
+
+
+def _check_one_bound_type(bound_types: dict, target, fb_type: str, pin: str, original: str, value: str,
+                          value_type: str, key: str) -> None:
+    """A VAR_IN_OUT has one type: instances of one FB type bind its pin to instances of one type,
+    unless the target has EXTENDS (a derived instance passes for its base there)."""
+    first = bound_types.setdefault((fb_type.upper(), pin.upper()), (original, value, value_type))
+    if target.oop or first[2].upper() == value_type.upper():
+        return
+    raise ModelError(f"'{key}: {value}': the {target.name} target passes the bound instance as VAR_IN_OUT "
+                     f"{pin} of {fb_type}, which has one type, but {first[0]} binds it to {first[1]} "
+                     f"({first[2]}) and {original} to {value} ({value_type}) and the target has no EXTENDS: "
+                     f"give the bound instances one FB type", element=f"instance '{original}'", key=(key,))
 
 
 def is_switched(net, p: int) -> bool:

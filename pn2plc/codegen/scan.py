@@ -100,7 +100,9 @@ def scan_statements(plan: NetPlan, style, mapping: dict):
         pins: dict[str, list] = {}
         for pin, req in inst.requests:
             pins.setdefault(pin, []).append(req)
-        call = Call(inst.name, [(pin, " OR ".join(reqs)) for pin, reqs in pins.items()], element=tag)
+        # a VAR_IN_OUT (an in_out binding) is passed at every call, as IEC 61131-3 requires
+        call = Call(inst.name, [(pin, " OR ".join(reqs)) for pin, reqs in pins.items()] + list(inst.in_outs.items()),
+                    element=tag)
         if inst.call == "always" or not inst.requests:
             yield call
             continue

@@ -7,7 +7,7 @@ counts its calls: it drives no output, a harness or the real FB type does."""
 
 from __future__ import annotations
 
-from pn2plc.codegen.fb_interface import enumerated_types, external_interfaces, stand_in_bases
+from pn2plc.codegen.fb_interface import enumerated_types, external_interfaces, sections, stand_in_bases
 from pn2plc.codegen.plan import NetPlan
 from pn2plc.errors import Pn2plcError
 
@@ -47,7 +47,7 @@ def stand_in_texts(plan: NetPlan, target: str, *, extends: bool = False) -> dict
         base = bases.get(fb.type.upper())
         lines = [MARK, f"FUNCTION_BLOCK {fb.type}" + (f" EXTENDS {base}" if base else "")]
         have = inherited(fb.type)
-        for section, pins in (("VAR_INPUT", fb.inputs), ("VAR_OUTPUT", fb.outputs)):
+        for section, pins in sections(fb):  # a VAR_IN_OUT of an FB type: the bound instance itself
             own = [pin for key, pin in pins.items() if key not in have]
             if own:
                 lines.append(section)

@@ -74,6 +74,8 @@ class Prevention:
     method: str = SIPHONS
     history: list = field(default_factory=list)
     partial_checked: bool = False  # the proof covers partial deadlocks too (owners were given)
+    memory_limit: int | None = None  # the one budget all the searches shared, in bytes
+    memory_peak: int | None = None  # the most of it they held at once
 
     def to_dict(self) -> dict:
         return {"complete": self.complete, "method": _METHOD_TEXT[self.method],
@@ -88,6 +90,7 @@ class Prevention:
                                    "terminal_states_are": _TERMINAL_TEXT,
                                    "maximally_permissive": (self.admitted_states == self.live_states)
                                    if self.admitted_states is not None and self.live_states is not None else None},
+                "memory": {"limit_bytes": self.memory_limit, "peak_bytes": self.memory_peak},
                 "history": self.history}
 
     def render(self) -> str:
@@ -163,40 +166,61 @@ def siphon_constraint(name: str, siphon, invariants: dict) -> Constraint:
 
 
 def prevent_deadlocks(plant: PetriNet, *, method: str = SIPHONS, max_states: int = 1_000_000,
-                      budget_bytes: int | None = None, max_rounds: int = MAX_ROUNDS,
-                      unfinished=None, owners=None) -> Prevention:
+                      budget_bytes: int | None = None, budget: MemoryBudget | None = None,
+                      max_rounds: int = MAX_ROUNDS, unfinished=None, owners=None) -> Prevention:
     """A supervised net without reachable deadlocks, by ``method`` (SIPHONS or COVERING), and its proof;
     a dead marking that marks none of the ``unfinished`` places is a legal final state (default: none is).
-    ``owners``: label -> (transitions, {unfinished place: words}) whose partial deadlocks count as well."""
-    def budget():
-        return MemoryBudget(budget_bytes) if budget_bytes else MemoryBudget()
+    ``owners``: label -> (transitions, {unfinished place: words}) whose partial deadlocks count as well.
 
-    plant_result = explore(plant, max_states=max_states, budget=budget(), check_unbounded=False)
+    Every search shares one memory budget (``budget``, or a new one of ``budget_bytes``): the plant's state
+    space is held to the end (the permissiveness is counted on it), a round's supervised state space until
+    the next round, the final one to the end, and the graph of the partial-deadlock search while it runs;
+    ``memory_peak`` says how much of it was used at most."""
+    if budget is None:
+        budget = MemoryBudget(budget_bytes) if budget_bytes else MemoryBudget()
+    plant_result = explore(plant, max_states=max_states, budget=budget, check_unbounded=False)
+    try:
+        result = _prevent(plant, plant_result, method, max_states, budget, max_rounds, unfinished, owners)
+    finally:
+        budget.release(plant_result.nbytes)
+    result.memory_limit, result.memory_peak = budget.limit, budget.peak
+    return result
+
+
+def _prevent(plant, plant_result, method, max_states, budget, max_rounds, unfinished, owners) -> Prevention:
     if method == COVERING:
         result = _covering(plant, plant_result, unfinished)
     else:
         result = _siphons(plant, plant_result, max_states, budget, max_rounds, unfinished, owners)
     if result.deadlock_free is None and result.reason is None:
-        final = explore(result.supervised, max_states=max_states, budget=budget(), check_unbounded=False)
-        final_terminal = _terminal(final, unfinished)
-        deadlocks = int(final.deadlock_states.size - final_terminal.sum())
-        result.history.append({"round": result.rounds, "states": final.states, "deadlocks": deadlocks,
-                               "terminal": int(final_terminal.sum()), "complete": final.complete})
-        if deadlocks:
-            result.deadlock_free = False
-            result.reason = f"{deadlocks} deadlock(s) remain"
-        elif not final.complete:
-            result.complete = False
-            result.reason = f"the search stopped before the end: {final.reason}"
-        elif _partial_remains(result, final, owners, budget()):
-            pass
-        else:
-            result.deadlock_free = True
-            result.partial_checked = bool(owners)
-            result.supervised_states = final.states
-        if result.deadlock_free and plant_result.complete:
-            _permissiveness(result, plant, plant_result, final, _terminal(plant_result, unfinished))
+        final = explore(result.supervised, max_states=max_states, budget=budget, check_unbounded=False)
+        try:
+            _prove(result, plant, plant_result, final, budget, unfinished, owners)
+        finally:
+            budget.release(final.nbytes)
     return result
+
+
+def _prove(result, plant, plant_result, final, budget, unfinished, owners) -> None:
+    """Check the supervised state space ``final``: no deadlock, total or (for ``owners``) partial."""
+    final_terminal = _terminal(final, unfinished)
+    deadlocks = int(final.deadlock_states.size - final_terminal.sum())
+    result.history.append({"round": result.rounds, "states": final.states, "deadlocks": deadlocks,
+                           "terminal": int(final_terminal.sum()), "complete": final.complete})
+    if deadlocks:
+        result.deadlock_free = False
+        result.reason = f"{deadlocks} deadlock(s) remain"
+    elif not final.complete:
+        result.complete = False
+        result.reason = f"the search stopped before the end: {final.reason}"
+    elif _partial_remains(result, final, owners, budget):
+        pass
+    else:
+        result.deadlock_free = True
+        result.partial_checked = bool(owners)
+        result.supervised_states = final.states
+    if result.deadlock_free and plant_result.complete:
+        _permissiveness(result, plant, plant_result, final, _terminal(plant_result, unfinished))
 
 
 def _partial_remains(result, final, owners, budget) -> bool:
@@ -270,55 +294,67 @@ def _siphons(plant, plant_result, max_states, budget, max_rounds, unfinished, ow
             result.reason = f"the constraint of a siphon cannot be enforced: {problem}"
             return result
         explored = plant_result if round_number == 1 else explore(supervised, max_states=max_states,
-                                                                 budget=budget(), check_unbounded=False)
-        terminal = _terminal(explored, unfinished)
-        dead = explored.deadlock_states[~terminal[explored.deadlock_states]]
-        result.history.append({"round": round_number, "states": explored.states, "deadlocks": int(dead.size),
-                               "terminal": int(terminal.sum()), "complete": explored.complete})
-        names = supervised.place_names
-        # the places a bad behaviour keeps empty: a dead marking's, or those empty all through a terminal
-        # component where some owner is blocked forever
-        empties = [[names[i] for i in np.flatnonzero(explored.markings[state] == 0)] for state in dead]
-        if not empties and owners and explored.complete:
-            try:
-                partial = blocked_forever(explored, owners, budget=budget())
-            except BudgetExceeded as stop:
-                result.complete = False
-                result.reason = f"partial deadlocks not searched: {stop}"
+                                                                 budget=budget, check_unbounded=False)
+        try:
+            if _siphon_round(result, explored, net, supervised, constraints, siphons, unfinished, owners, budget):
                 return result
-            for found in partial:
-                ever = explored.markings[list(found.members)].any(axis=0)
-                empties.append([names[i] for i in np.flatnonzero(~ever)])
-            result.history[-1]["partial_deadlocks"] = len(partial)
-        if not empties:
-            result.supervised = supervised  # proven by the final search in prevent_deadlocks
-            result.history.pop()
-            return result
-        invariants = _monitor_invariants(net, supervised) if constraints else {}
-        # a siphon that a legal final state empties is emptied by finishing, not by a deadlock
-        finished = tuple(frozenset(names[i] for i in np.flatnonzero(explored.markings[s]))
-                         for s in np.flatnonzero(terminal))
-        added = 0
-        for empty in empties:
-            siphon = minimal_siphon_within(supervised, empty, initially_marked=True, meets=finished)
-            if not siphon or siphon in siphons:
-                continue
-            constraint = siphon_constraint(f"siphon_{len(constraints) + 1}", siphon, invariants)
-            if any(c.coeffs == constraint.coeffs and c.bound == constraint.bound for c in constraints):
-                continue
-            constraints.append(constraint)
-            siphons.append(siphon)
-            added += 1
-        if not added:
-            result.deadlock_free = False
-            result.reason = ("a reachable deadlock empties no new siphon: siphon control cannot remove it"
-                             if dead.size else
-                             "a partial deadlock keeps no new siphon empty: siphon control cannot remove it")
-            result.supervised = supervised
-            return result
+        finally:
+            if explored is not plant_result:  # the next round searches the next supervised net
+                budget.release(explored.nbytes)
     result.deadlock_free = False
     result.reason = f"still deadlocked after {max_rounds} rounds"
     return result
+
+
+def _siphon_round(result, explored, net, supervised, constraints, siphons, unfinished, owners, budget) -> bool:
+    """One round of siphon control on the state space ``explored`` of ``supervised``: new siphon constraints
+    added to ``constraints``, or True when the round ends the method (no deadlock left, or a failure)."""
+    terminal = _terminal(explored, unfinished)
+    dead = explored.deadlock_states[~terminal[explored.deadlock_states]]
+    result.history.append({"round": result.rounds, "states": explored.states, "deadlocks": int(dead.size),
+                           "terminal": int(terminal.sum()), "complete": explored.complete})
+    names = supervised.place_names
+    # the places a bad behaviour keeps empty: a dead marking's, or those empty all through a terminal
+    # component where some owner is blocked forever
+    empties = [[names[i] for i in np.flatnonzero(explored.markings[state] == 0)] for state in dead]
+    if not empties and owners and explored.complete:
+        try:
+            partial = blocked_forever(explored, owners, budget=budget)
+        except BudgetExceeded as stop:
+            result.complete = False
+            result.reason = f"partial deadlocks not searched: {stop}"
+            return True
+        for found in partial:
+            ever = explored.markings[list(found.members)].any(axis=0)
+            empties.append([names[i] for i in np.flatnonzero(~ever)])
+        result.history[-1]["partial_deadlocks"] = len(partial)
+    if not empties:
+        result.supervised = supervised  # proven by the final search in prevent_deadlocks
+        result.history.pop()
+        return True
+    invariants = _monitor_invariants(net, supervised) if constraints else {}
+    # a siphon that a legal final state empties is emptied by finishing, not by a deadlock
+    finished = tuple(frozenset(names[i] for i in np.flatnonzero(explored.markings[s]))
+                     for s in np.flatnonzero(terminal))
+    added = 0
+    for empty in empties:
+        siphon = minimal_siphon_within(supervised, empty, initially_marked=True, meets=finished)
+        if not siphon or siphon in siphons:
+            continue
+        constraint = siphon_constraint(f"siphon_{len(constraints) + 1}", siphon, invariants)
+        if any(c.coeffs == constraint.coeffs and c.bound == constraint.bound for c in constraints):
+            continue
+        constraints.append(constraint)
+        siphons.append(siphon)
+        added += 1
+    if not added:
+        result.deadlock_free = False
+        result.reason = ("a reachable deadlock empties no new siphon: siphon control cannot remove it"
+                         if dead.size else
+                         "a partial deadlock keeps no new siphon empty: siphon control cannot remove it")
+        result.supervised = supervised
+        return True
+    return False
 
 
 def _permissiveness(result, plant, plant_result, final, terminal) -> None:

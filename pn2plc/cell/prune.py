@@ -21,6 +21,8 @@ from pn2plc.model import with_places_and_transitions
 def prune_dead(built: BuiltCell, *, max_states: int, budget: MemoryBudget | None = None):
     """``(pruned BuiltCell, None)``, or ``(None, reason)`` when the state space is incomplete."""
     result = explore(built.net, max_states=max_states, budget=budget, check_unbounded=False)
+    if budget is not None:
+        budget.release(result.nbytes)  # only the fired transitions are kept: the next search may have it all
     if not result.complete:
         return None, result.reason
     fired = set(np.unique(result.transition).tolist()) if result.firings else set()

@@ -104,8 +104,9 @@ def _prune_options(parser, memory: bool = True) -> None:
         add_memory_option(parser)
 
 
-def _pruned(args, built):
-    """The built cell without its dead transitions, or None (the reason printed) when it cannot be."""
+def _pruned(args, built, budget=None):
+    """The built cell without its dead transitions, or None (the reason printed) when it cannot be;
+    ``budget``: the command's one memory budget (default: a new one of --max-memory)."""
     if not args.prune_dead:
         return built
     import sys
@@ -115,7 +116,7 @@ def _pruned(args, built):
 
     if args.max_states < 1:
         raise Pn2plcError("--max-states must be at least 1")
-    pruned, reason = prune_dead(built, max_states=args.max_states, budget=memory_budget(args))
+    pruned, reason = prune_dead(built, max_states=args.max_states, budget=budget or memory_budget(args))
     if pruned is None:
         print(f"pn2plc: --prune-dead needs the complete state space: {reason}; nothing written", file=sys.stderr)
     return pruned
@@ -212,13 +213,13 @@ def run_supervise(args) -> int:
         raise Pn2plcError("--max-states must be at least 1")
     from pn2plc.cell.build import check_program
 
-    built = _pruned(args, _built(args.cell))
+    budget = memory_budget(args)  # one budget for every search of the command
+    built = _pruned(args, _built(args.cell), budget)
     if built is None:
         return 4
     check_program(built)
-    result = prevent_deadlocks(built.net, method=args.method, max_states=args.max_states,
-                               budget_bytes=args.max_memory, unfinished=unfinished_phase_places(built),
-                               owners=task_owners(built))
+    result = prevent_deadlocks(built.net, method=args.method, max_states=args.max_states, budget=budget,
+                               unfinished=unfinished_phase_places(built), owners=task_owners(built))
     if args.json:
         out(json.dumps(result.to_dict(), indent=2))
     else:

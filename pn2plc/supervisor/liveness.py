@@ -77,15 +77,20 @@ def blocked_forever(explored: ReachabilityResult, owners: dict,
     there never moves again; an owner stuck from any reachable marking is stuck in every terminal component
     reachable from it, so these components find every partial deadlock. Dead states (total deadlocks) are
     left to :attr:`ReachabilityResult.deadlock_states`. Needs the complete state space; raises
-    :class:`BudgetExceeded` when the graph does not fit ``budget``.
+    :class:`BudgetExceeded` when the graph does not fit ``budget`` (held while it is built, then released).
     """
-    import networkx as nx
-
     if not explored.complete:
         raise ValueError("partial deadlocks need the complete state space")
-    if budget is not None:
-        budget.charge(explored.states * _GRAPH_STATE_BYTES + explored.firings * _GRAPH_FIRING_BYTES,
-                      "the strongly connected components of the state space")
+    graph_bytes = explored.states * _GRAPH_STATE_BYTES + explored.firings * _GRAPH_FIRING_BYTES
+    if budget is None:
+        return _blocked_forever(explored, owners)
+    with budget.reserve(graph_bytes, "the strongly connected components of the state space"):
+        return _blocked_forever(explored, owners)
+
+
+def _blocked_forever(explored: ReachabilityResult, owners: dict) -> list[PartialDeadlock]:
+    import networkx as nx
+
     graph = nx.DiGraph()
     graph.add_nodes_from(range(explored.states))
     graph.add_edges_from(zip(explored.src.tolist(), explored.dst.tolist()))

@@ -1,5 +1,6 @@
 """Load IEC projects: PLCopen XML (TC6 v2.01 / CODESYS tc6_0200), TwinCAT 3 object files
-(``.TcPOU``... or a folder of them) or ``.st`` text, into one AST."""
+(``.TcPOU``... or a folder of them), Siemens SCL sources (``.scl``, ``.db``, ``.udt``) or ``.st``
+text, into one AST."""
 
 from __future__ import annotations
 
@@ -9,12 +10,15 @@ import re
 from pn2plc.st import ast as A
 from pn2plc.st.errors import StError
 from pn2plc.st.parser import parse_text
+from pn2plc.st.scl import is_scl_file, load_scl_text
 from pn2plc.st.twincat import is_twincat_file, load_twincat_bytes
 
 
 def load_project_text(text: str, name: str = "<text>") -> A.Project:
     """Parse ST source (or PLCopen XML, recognised by its first element) held in a string."""
     stripped = text.lstrip("\ufeff \t\r\n")
+    if is_scl_file(name):
+        return load_scl_text(text, name)
     if stripped.startswith("<"):
         from pn2plc.st.plcopen import load_plcopen_bytes
         return load_plcopen_bytes(text.encode("utf-8"), name)
@@ -35,6 +39,13 @@ def _name_global_lists(project: A.Project, file_name: str) -> None:
     for gv in project.globals:
         if gv.name is None:
             gv.name = stem
+
+
+def _decode(data: bytes) -> str:
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        return data.decode("latin-1")
 
 
 def _files_of(path) -> list:
@@ -69,15 +80,13 @@ def load_project(path_or_paths, *, keep_going: bool = False) -> A.Project:
             raise StError(f"cannot read: {e.strerror}", file=p) from None
         if is_twincat_file(p):
             part = load_twincat_bytes(data, name, keep_going)
+        elif is_scl_file(p):
+            part = load_scl_text(_decode(data), name)
         elif p.lower().endswith(".xml") or data.lstrip(b"\xef\xbb\xbf \t\r\n").startswith(b"<"):
             from pn2plc.st.plcopen import load_plcopen_bytes
             part = load_plcopen_bytes(data, name, keep_going)
         else:
-            try:
-                text = data.decode("utf-8-sig")
-            except UnicodeDecodeError:
-                text = data.decode("latin-1")
-            part = parse_text(text, file=name)
+            part = parse_text(_decode(data), file=name)
             part.files.append(name)
             _name_global_lists(part, name)
         project.merge(part)

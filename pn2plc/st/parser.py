@@ -24,6 +24,8 @@ _STMT_END = frozenset({"END_IF", "ELSIF", "ELSE", "END_CASE", "END_FOR", "END_WH
 
 
 class Parser:
+    statement_ends = _STMT_END  # a dialect's parser adds its own block ends
+
     def __init__(self, tokens: list[Token], *, file=None, pou=None):
         self.toks = tokens
         self.i = 0
@@ -542,7 +544,7 @@ class Parser:
         out = []
         while True:
             t = self.tok
-            if t.kind == "EOF" or (t.kind == "KW" and t.value in _STMT_END) or self.at_kw(*VAR_SECTIONS):
+            if t.kind == "EOF" or (t.kind == "KW" and t.value in self.statement_ends) or self.at_kw(*VAR_SECTIONS):
                 return out
             if t.kind == "IDENT" and t.value in ("GET", "SET", "END_GET", "END_SET") and \
                     not (self.peek().kind == "OP" and self.peek().value in (":=", "(", ".", "[", "^", "S=", "R=")):
@@ -614,7 +616,7 @@ class Parser:
     def end_statement(self):
         if not self.accept(";"):
             t = self.tok
-            if t.kind == "EOF" or (t.kind == "KW" and t.value in _STMT_END):
+            if t.kind == "EOF" or (t.kind == "KW" and t.value in self.statement_ends):
                 return
             raise self.error(f"expected ';', found {self.describe()}")
 

@@ -1,0 +1,290 @@
+"""The SCL front end of the runtime: TIA Portal's external sources (.scl, .db, .udt)."""
+
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+import pytest
+
+from pn2plc.st import Runtime, StError, load_project, load_project_text
+from pn2plc.st.check import check_files
+from pn2plc.st.scl import mask
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "scl"
+
+# What each real export declares, and what the checker says of it (its POUs' status, and the
+# findings that name what the runtime does not execute: library instructions, PLC tags).
+FIXTURES = {
+    "AnalogInput.scl": ({"ANALOGINPUT": "ok"}, {"ANALOGINPUTSETTINGS"}, set(),
+                        ["unknown function 'SCALE_X_REAL'", "unknown function 'NORM_X'"]),
+    "AnalogInputSettings.udt": ({}, {"ANALOGINPUTSETTINGS"}, set(), []),
+    "DamperDigital.scl": ({"DAMPERDIGITAL": "ok"}, set(), set(), ["type 'IEC_TIMER' is not in the project"]),
+    "Simulation_DB.db": ({}, set(), {"SIMULATION_DB"}, []),
+    "nStageHeater.scl": ({"NSTAGEHEATER": "error"}, set(), set(),
+                         ["array bound 'HEATERSTAGES'", "unknown variable 'FIRSTSCAN'"]),
+}
+
+
+def test_every_fixture_is_listed():
+    on_disk = {p.name for p in DATA.iterdir() if p.suffix in (".scl", ".db", ".udt")}
+    assert on_disk == set(FIXTURES)
+    sources = (DATA / "SOURCES.md").read_text(encoding="utf-8")
+    for name in on_disk:
+        assert f"`{name}`" in sources, name
+
+
+@pytest.mark.parametrize("name", sorted(FIXTURES))
+def test_real_export_parses_and_checks(name):
+    pous, types, globals_, findings = FIXTURES[name]
+    project = load_project(DATA / name)
+    assert set(project.pous) == set(pous)
+    assert set(project.types) == types
+    assert {g.name for g in project.globals} == globals_
+    report = check_files([DATA / name])
+    assert {p.name: p.status for p in report.pous} == pous
+    said = "\n".join(str(x) for x in report.warnings + report.errors)
+    for finding in findings:
+        assert finding in said, (finding, said)
+
+
+def test_real_export_declarations():
+    """Spot checks against the text of the exports: quoted names, inline structs, attributes."""
+    damper = load_project(DATA / "DamperDigital.scl").pous["DAMPERDIGITAL"]
+    sections = {v.name: v.section for v in damper.vars}
+    assert sections["TYPE"] == "VAR_INPUT"  # "Type", a quoted name that is a keyword elsewhere
+    assert sections["MANUALOPEN"] == "VAR_IN_OUT"
+    assert [v.name for v in damper.vars if v.type.name == "IEC_TIMER"] == [
+        "NOTOPENEDTON", "NOTCLOSEDTON", "DOUBLESIGNALTON"]
+    analog = load_project(DATA / "AnalogInput.scl")
+    timers = [v for v in analog.pous["ANALOGINPUT"].vars if v.name.startswith("TON_")]
+    assert {v.type.name for v in timers} == {"TON"}  # TON_TIME is the IEC TON
+    limits = {f.name: f for f in analog.types["ANALOGINPUTSETTINGS"].spec.fields}["LIMITS"]
+    assert [f.name for f in limits.type.fields] == ["REGMIN", "REGMAX", "REGALARMDELAY"]
+    db = load_project(DATA / "Simulation_DB.db").globals[0]
+    assert [v.name for v in db.vars] == ["SIMULATION", "DIGITALINPUTS", "TANKLEVEL"]
+
+
+SCL = """// a project in SCL
+TYPE "udt_Pair"
+VERSION : 0.1
+   STRUCT
+      a : Int;
+      b : Int := INT#7;
+   END_STRUCT;
+END_TYPE
+
+DATA_BLOCK "Settings"
+{ S7_Optimized_Access := 'TRUE' }
+VERSION : 0.1
+NON_RETAIN
+   VAR
+      Limit : Int;
+      Delay : Time := T#30ms;
+      Note : String := 'REGION "x" // not a comment';
+   END_VAR
+BEGIN
+   Limit := 3;
+END_DATA_BLOCK
+
+FUNCTION "Twice" : Int
+{ S7_Optimized_Access := 'TRUE' }
+VERSION : 0.1
+   VAR_INPUT
+      x : Int;
+   END_VAR
+BEGIN
+   #Twice := 2 * #x;
+END_FUNCTION
+
+FUNCTION_BLOCK "Counter"
+TITLE = A block's title: free text (with a quote ' and a paren
+{ S7_Optimized_Access := 'TRUE' }
+AUTHOR : me
+FAMILY : demo
+VERSION : 0.1
+   VAR_INPUT
+      Pulse { ExternalAccessible := 'False'} : Bool;   // counted on its rising edge
+   END_VAR
+   VAR_OUTPUT
+      Count : Int;
+      Late : Bool;
+      Mask : Word;
+   END_VAR
+   VAR
+      edge : R_TRIG;
+      "hold" : TON_TIME;
+      pair : "udt_Pair";
+   END_VAR
+   VAR_TEMP
+      t : Int;
+   END_VAR
+BEGIN
+   REGION counting (the "edge" part)
+      #edge(CLK := #Pulse);
+      IF #edge.Q AND #Count < "Settings".Limit THEN
+         #Count += INT#1;   (* += is SCL's *)
+      END_IF;
+      REGION nested
+         #t := "Twice"(x := #Count);
+         #pair.a := #t;
+      END_REGION
+   END_REGION ;
+   #"hold"(IN := #Pulse, PT := "Settings".Delay);
+   #Late := #hold.Q;
+   #Mask := W#16#00F0 OR WORD#16#000F;
+END_FUNCTION_BLOCK
+
+DATA_BLOCK "Counter_DB"
+{ S7_Optimized_Access := 'TRUE' }
+VERSION : 0.1
+NON_RETAIN
+"Counter"
+BEGIN
+END_DATA_BLOCK
+
+ORGANIZATION_BLOCK "Main"
+TITLE = "Main Program Sweep (Cycle)"
+{ S7_Optimized_Access := 'TRUE' }
+VERSION : 0.1
+   VAR_INPUT
+      Pulse : Bool;
+   END_VAR
+BEGIN
+   "Counter_DB"(Pulse := #Pulse);
+END_ORGANIZATION_BLOCK
+"""
+
+
+def test_dialect_executes():
+    rt = Runtime(load_project_text(SCL, "project.scl"), program="MAIN", dt_ms=10)
+    counts = []
+    for pulse in [True, False, True, True, False, True, False, True, False]:
+        rt.scan({"PULSE": pulse})
+        counts.append(rt.read("COUNTER_DB.COUNT"))
+    assert counts == [1, 1, 2, 2, 2, 3, 3, 3, 3]  # three rising edges up to "Settings".Limit
+    assert rt.read("COUNTER_DB.PAIR.A") == 6 and rt.read("COUNTER_DB.PAIR.B") == 7
+    assert rt.read("COUNTER_DB.MASK") == 0xFF
+    assert rt.read("SETTINGS.NOTE") == 'REGION "x" // not a comment'
+
+
+def test_ton_time_is_the_iec_on_delay():
+    rt = Runtime(load_project_text(SCL, "project.scl"), program="MAIN", dt_ms=10)
+    late = []
+    for _ in range(6):
+        rt.scan({"PULSE": True})
+        late.append(rt.read("COUNTER_DB.LATE"))
+    assert late == [False, False, False, True, True, True]  # T#30ms at 10 ms a scan
+
+
+# The same logic in the ST dialect: an independent reading of what the SCL text means.
+ST_TWIN = """
+FUNCTION_BLOCK Mix
+VAR_INPUT a : Int; b : Bool; END_VAR
+VAR_OUTPUT y : Int; z : Bool; END_VAR
+VAR n : Int; END_VAR
+IF b THEN n := n + a; ELSE n := n - 1; END_IF;
+CASE n MOD 3 OF 0: y := n * 2; 1: y := -n; ELSE y := 16#7 AND n; END_CASE;
+z := b XOR (n > 5);
+END_FUNCTION_BLOCK
+PROGRAM Main
+VAR_INPUT a : Int; b : Bool; END_VAR
+VAR m : Mix; END_VAR
+m(a := a, b := b);
+END_PROGRAM
+"""
+
+SCL_TWIN = """FUNCTION_BLOCK "Mix"
+{ S7_Optimized_Access := 'TRUE' }
+VERSION : 0.1
+   VAR_INPUT
+      a : Int;
+      b : Bool;
+   END_VAR
+   VAR_OUTPUT
+      y : Int;
+      z : Bool;
+   END_VAR
+   VAR
+      n : Int;
+   END_VAR
+BEGIN
+   REGION update
+      IF #b THEN
+         #n += #a;
+      ELSE
+         #n -= 1;
+      END_IF;
+   END_REGION
+   CASE #n MOD 3 OF
+      0:
+         #y := #n * 2;
+      1:
+         #y := -#n;
+      ELSE
+         #y := 16#7 AND #n;
+   END_CASE;
+   #z := #b XOR (#n > 5);
+END_FUNCTION_BLOCK
+
+DATA_BLOCK "Mix_DB" "Mix"
+BEGIN
+END_DATA_BLOCK
+
+ORGANIZATION_BLOCK "Main"
+   VAR_INPUT
+      a : Int;
+      b : Bool;
+   END_VAR
+BEGIN
+   "Mix_DB"(a := #a, b := #b);
+END_ORGANIZATION_BLOCK
+"""
+
+
+def test_scl_runs_like_its_st_twin():
+    st = Runtime(load_project_text(ST_TWIN, "twin.st"), program="MAIN", dt_ms=10)
+    scl = Runtime(load_project_text(SCL_TWIN, "twin.scl"), program="MAIN", dt_ms=10)
+    rng = random.Random(5)
+    for _ in range(300):
+        inputs = {"A": rng.randint(-20, 20), "B": rng.random() < 0.5}
+        st.scan(inputs)
+        scl.scan(inputs)
+        assert (st.read("M.Y"), st.read("M.Z")) == (scl.read("MIX_DB.Y"), scl.read("MIX_DB.Z"))
+
+
+def test_mask_keeps_positions():
+    text = SCL
+    masked = mask(text, "project.scl")
+    assert len(masked) == len(text) and masked.count("\n") == text.count("\n")
+    assert "VERSION" not in masked and "REGION counting" not in masked and "TITLE" not in masked
+    assert "'REGION \"x\" // not a comment'" in masked  # strings are left alone
+
+
+@pytest.mark.parametrize("text, message, line, column", [
+    ("FUNCTION_BLOCK \"F\"\nVERSION : 0.1\n   VAR\n      x : Int;\n   END_VAR\n   #x := 1;\nEND_FUNCTION_BLOCK\n",
+     "expected BEGIN", 6, 4),
+    ("FUNCTION_BLOCK \"F\"\nBEGIN\n   END_REGION\nEND_FUNCTION_BLOCK\n", "END_REGION without its REGION", 3, 4),
+    ("FUNCTION_BLOCK \"F\"\nBEGIN\n   REGION a\n   ;\nEND_FUNCTION_BLOCK\n", "REGION without its END_REGION", 3, 4),
+    ("FUNCTION_BLOCK \"F\"\nBEGIN\n   # x := 1;\nEND_FUNCTION_BLOCK\n", "'#' must be followed", 3, 4),
+    ("DATA_BLOCK \"D\"\n   VAR\n      x : Int;\n   END_VAR\nBEGIN\n   y := 1;\nEND_DATA_BLOCK\n",
+     "start value of 'Y'", 6, 4),
+    ("FUNCTION_BLOCK \"F\"\nBEGIN\n   #x := 'open;\nEND_FUNCTION_BLOCK\n", "unterminated string", 3, 10),
+    ("PROGRAM P\nEND_PROGRAM\n", "expected FUNCTION_BLOCK, FUNCTION, ORGANIZATION_BLOCK", 1, 1),
+])
+def test_errors_are_located(text, message, line, column):
+    with pytest.raises(StError) as caught:
+        load_project_text(text, "bad.scl")
+    e = caught.value
+    assert message in e.message, e.message
+    assert (e.file, e.line, e.column) == ("bad.scl", line, column)
+
+
+def test_command_line_check_names_the_file(tmp_path, capsys):
+    from pn2plc.cli import main
+
+    bad = tmp_path / "bad.scl"
+    bad.write_text("FUNCTION_BLOCK \"F\"\nBEGIN\n   END_REGION\nEND_FUNCTION_BLOCK\n", encoding="utf-8")
+    assert main(["st", "check", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert "bad.scl" in err and "line 3" in err and "Traceback" not in err

@@ -5,7 +5,7 @@ contract demands, not the thesis' all-at-once update."""
 
 from __future__ import annotations
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.codegen.names import comment_text
 from pn2plc.codegen.plan import NetPlan, timer_name
 from pn2plc.codegen.scan import flag_declarations, mark_statements, run_length, timer_array, timer_element
@@ -31,6 +31,16 @@ class FlatStyle:
                 test = f"({test} OR NOT {plan.sources[plan.switch_source[p]].expr})"
             terms.append(test)
         return " AND ".join(terms) if terms else "TRUE"
+
+    def disabled(self, plan: NetPlan, t: int) -> str:
+        """The positive opposite of :meth:`enabled`: some input place lacks tokens."""
+        terms = []
+        for p, w in plan.net.pre_arcs[t]:
+            test = f"({self.marking(p)} < {w})"
+            if p in plan.switched:
+                test = f"({test} AND {plan.sources[plan.switch_source[p]].expr})"
+            terms.append(test)
+        return " OR ".join(terms) if terms else "FALSE"
 
     def mark(self, plan: NetPlan, targets) -> list:
         return mark_statements(plan, targets, lambda t: self.candidate(plan, t))

@@ -14,10 +14,10 @@ so they restrict only while it is TRUE; its firing arcs always apply.
 
 from __future__ import annotations
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.codegen.library import net_runtime
 from pn2plc.codegen.plan import NetPlan
-from pn2plc.codegen.scan import flag_declarations, run_length, timer_array, timer_element
+from pn2plc.codegen.scan import flag_declarations, if_else, negated, run_length, timer_array, timer_element
 from pn2plc.codegen.statements import Assign, Call, Case, Comment, For, Return, if_
 
 # VAR_OUTPUT of the dynamic allocation: TRUE when __NEW returned 0 and the program does nothing,
@@ -51,6 +51,9 @@ class OopStyle:
     def enabled(self, plan: NetPlan, t: int) -> str:
         return f"PN_TRANSITIONS[{t + 1}].enabled()"
 
+    def disabled(self, plan: NetPlan, t: int) -> str:
+        return negated(self.enabled(plan, t))
+
     def mark(self, plan: NetPlan, targets) -> list:
         return [Call(f"PN_TRANSITIONS[{t + 1}].markCandidate") for t in dict.fromkeys(targets)]
 
@@ -64,9 +67,9 @@ class OopStyle:
     def fire(self, plan: NetPlan, t: int, after) -> list:
         """The firing of t (tagged fire, and place for each marking it changes), then ``after``."""
         tags = (("fire", t),) + tuple(("place", p) for p, _d in plan.net.change_arcs[t])
-        return [if_(f"PN_TRANSITIONS[{t + 1}].fire()", after,
-                    orelse=[Assign("OVERFLOW", "TRUE", "refused: a marking would overflow"),
-                            Assign("FAULT_COUNT", "FAULT_COUNT + 1")], element=tags)]
+        return [if_else(f"PN_TRANSITIONS[{t + 1}].fire()", after,
+                        [Assign("OVERFLOW", "TRUE", "refused: a marking would overflow"),
+                         Assign("FAULT_COUNT", "FAULT_COUNT + 1")], element=tags)]
 
     def timer(self, plan: NetPlan, k: int) -> str:
         return timer_element(k)

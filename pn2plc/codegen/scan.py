@@ -12,16 +12,39 @@ a handful of flags plus the change detection of the inputs.
 
 from __future__ import annotations
 
-from pn2plc.codegen import iec
+import re
+
+from pn2plc import iec
 from pn2plc.codegen.plan import GROUP_SIZE, NetPlan
 from pn2plc.codegen.printer import Lines
 from pn2plc.codegen.standard_fbs import standard_call
-from pn2plc.codegen.statements import Assign, Call, Comment, For, if_
+from pn2plc.codegen.statements import Assign, Call, Comment, For, Here, if_
 from pn2plc.model import RISING, TIMED, UNCONTROLLABLE, format_duration
 
 PHASE_NAMES = {"U": "uncontrollable", "T": "timed", "C": "controllable"}
 TRUE = "TRUE"
 FALSE = "FALSE"
+
+
+def if_else(condition: str, body, orelse, negation: str | None = None, element=None):
+    """``IF condition THEN body ELSE orelse END_IF;``, or, when ``body`` prints nothing (a firing
+    that changes no marking and marks nothing), ``IF negation THEN orelse END_IF;``: no IF is
+    written with an empty THEN (ed. 2 wants a statement there, and it reads badly). ``negation``
+    is the condition's positive opposite where the style has one, else ``NOT (condition)``.
+    The body's line tags (:class:`Here`) then go to the IF's line."""
+    body = list(body)
+    if any(not isinstance(statement, Here) for statement in body):
+        return if_(condition, body, orelse, element=element)
+    tags = tuple(element or ()) + tuple(tag for statement in body for tag in statement.element)
+    return if_(negation or negated(condition), orelse, element=tags or None)
+
+
+_OPERAND = re.compile(r"[A-Za-z_][A-Za-z0-9_.\[\]]*(\(\))?")
+
+
+def negated(condition: str) -> str:
+    """``NOT x`` for a variable or a method call, else ``NOT (condition)``."""
+    return f"NOT {condition}" if _OPERAND.fullmatch(condition) else f"NOT ({condition})"
 
 
 def group_flag(phase: str, group: int) -> str:
@@ -155,10 +178,10 @@ def transition_statement(plan: NetPlan, style, t: int, phase: str, g: int, fired
             if_(timing, [Assign(group_flag(phase, g), TRUE), Assign(any_flag(phase), TRUE)]),
         ], element=evaluate)
     if tr.kind == UNCONTROLLABLE and tr.edge == RISING:
-        body = [if_(style.enabled(plan, t), fired(t), orelse=[
+        body = [if_else(style.enabled(plan, t), fired(t), [
             Assign(f"FAULT[{plan.fault_index[t]}]", TRUE, element=(("fault", t),)),
             Assign("FAULT_COUNT", "FAULT_COUNT + 1"),
-            Assign("PN_FAULT_PENDING", TRUE)])]
+            Assign("PN_FAULT_PENDING", TRUE)], negation=style.disabled(plan, t))]
     elif tr.kind == UNCONTROLLABLE:  # level
         sig = plan.sources[plan.signal_source[t]].expr
         body = [if_(f"{sig} AND {style.enabled(plan, t)}", fired(t))]
@@ -236,5 +259,5 @@ def mark_statements(plan: NetPlan, targets, flag) -> list:
     return statements
 
 
-__all__ = ["Lines", "scan_statements", "line_recorder", "pointer_bindings", "timer_array", "timer_element",
+__all__ = ["Lines", "if_else", "negated", "scan_statements", "line_recorder", "pointer_bindings", "timer_array", "timer_element",
            "flag_declarations", "run_length", "mark_statements", "PHASE_NAMES"]

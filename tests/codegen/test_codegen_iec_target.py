@@ -201,7 +201,8 @@ def test_an_empty_then_branch_is_written_with_the_condition_negated(tmp_path):
     net = arcless_event_net()
     project = generate(net, target="iec", style="flat")
     text = the_file(project)
-    assert "IF NOT (TRUE) THEN" in text and not re.search(r"THEN\s*ELSE", text)
+    # no input place: never disabled, so the fault branch is under IF FALSE
+    assert "IF FALSE THEN" in text and not re.search(r"THEN\s*ELSE", text)
     check_structure(project)
     assert compare(net, project, [{"U": k % 3 == 0} for k in range(30)]) is None
     compile_with_matiec(project, tmp_path)

@@ -40,10 +40,7 @@ def no_zero_delays(net):
 
 
 def changes_no_marking(net) -> bool:
-    """A transition whose firing leaves the marking as it is: the plcopen target writes its test as
-    ``IF <enabled> THEN ELSE ... END_IF``, an empty THEN that ed. 2 (matiec) refuses; see
-    test_a_firing_that_changes_no_marking_compiles_natively. Until the emitter writes it as the iec
-    target does, the plcopen route leaves such nets out."""
+    """A transition whose firing leaves the marking as it is (its test has no firing statement)."""
     return any(dict(t.pre) == dict(t.post) for t in net.transitions)
 
 
@@ -98,8 +95,7 @@ def test_random_nets_run_natively_as_the_reference(toolchain, drawn):
     """Events, level and rising edges, timed transitions, priorities, weights, switchable monitors."""
     drawn = [no_zero_delays(net) for net in drawn]
     for route in ROUTES:
-        nets_ = [net for net in drawn if route != "plcopen" or not changes_no_marking(net)]
-        for net, engine in zip(nets_, engines(nets_, route, toolchain)):
+        for net, engine in zip(drawn, engines(drawn, route, toolchain)):
             fired = check(net, engine, runs=2)
             engine.close()
             if fired:
@@ -241,12 +237,7 @@ def test_the_silo_net_with_its_bindings_compiles_natively(toolchain):
     engines([net], "iec", toolchain)
 
 
-@pytest.mark.parametrize("route", [
-    "iec",
-    pytest.param("plcopen", marks=pytest.mark.xfail(strict=True, raises=Exception, reason=(
-        "the plcopen target writes IF <enabled> THEN ELSE ... for a firing that changes no marking; matiec "
-        "refuses an empty THEN (ed. 2 wants a statement)"))),
-])
+@pytest.mark.parametrize("route", ["iec", "plcopen"])
 def test_a_firing_that_changes_no_marking_compiles_natively(toolchain, route):
     net = PetriNet("selfloop", [Place("p0", 1)],
                    [Transition("t0", "uncontrollable", pre={"p0": 1}, post={"p0": 1})])

@@ -13,35 +13,20 @@ Beremiz and OpenPLC) accepts, in this order (the README describes it):
    ``TASK PN_TASK(INTERVAL := <--dt>, PRIORITY := 0)`` and the program instance
    ``PN_PROGRAM`` (matiec names it ``PN_RESOURCE__PN_PROGRAM`` in C).
 
-Standard FBs (TON, CTU ...) are the compiler's own. Statements print as on the
-other targets except an IF with an empty THEN branch (:class:`IecPrinter`). Pointer bindings are refused:
-matiec's C generator crashes on ``REF()`` of an FB instance (checked with the
-2024-10 snapshot), and ed. 2 has no pointers.
+Standard FBs (TON, CTU ...) are the compiler's own; statements print as on the
+other targets. Pointer bindings are refused:
+ed. 2 has no pointers, and matiec's C generator (checked with the 2024-10
+snapshot, 6bb2c33) crashes on ``REF()`` of an FB instance and on an FB instance
+passed as a VAR_IN_OUT alike, so neither binding form (``bindings``) compiles there.
 """
 
 from __future__ import annotations
 
 from dataclasses import replace
 
-from pn2plc.codegen.printer import StPrinter
-from pn2plc.codegen.statements import Here, If
 from pn2plc.codegen.targets.base import configuration_of, register
 from pn2plc.codegen.targets.plcopen import Plcopen
-from pn2plc.errors import Pn2plcError
-
-
-class IecPrinter(StPrinter):
-    """ed. 2's grammar (matiec) wants a statement after THEN: an IF whose THEN branch
-    prints nothing (a rising-edge firing that changes no marking) is written with the
-    condition negated, ``IF NOT (c) THEN <else> END_IF;``."""
-
-    def if_(self, node: If) -> int:
-        (condition, body), *more = node.branches
-        if not more and node.orelse is not None and isinstance(body, (list, tuple)) \
-                and all(isinstance(statement, Here) for statement in body):
-            return super().if_(If(((f"NOT ({condition})", [*body, *node.orelse]),)))
-        return super().if_(node)
-
+from pn2plc.errors import ModelError
 
 
 @register
@@ -54,17 +39,15 @@ class Iec(Plcopen):
     identifier_limit = None  # matiec documents none
 
     @classmethod
-    def printer(cls):
-        return IecPrinter
-
-    @classmethod
     def check_plan(cls, plan) -> None:
         for inst in plan.instances:
             if inst.pointers:
                 pin, target = next(iter(inst.pointers.items()))
-                raise Pn2plcError(f"the iec target cannot bind pointer pin {pin} of instance {inst.original} "
-                                  f"to {target}: IEC 61131-3 ed. 2 has no pointers, and matiec cannot take "
-                                  f"REF() of an FB instance; use --target plcopen or st")
+                raise ModelError(f"the iec target cannot bind pointer pin {pin} of instance {inst.original} to "
+                                 f"{target}: IEC 61131-3 ed. 2 has no pointers, and matiec's iec2c crashes both on "
+                                 f"REF() of an FB instance and on an FB instance passed as VAR_IN_OUT; use --target "
+                                 f"plcopen or st",
+                                 element=f"instance '{inst.original}'")
 
     @classmethod
     def stand_ins(cls, plan) -> dict:
@@ -98,10 +81,13 @@ class Iec(Plcopen):
     @classmethod
     def warnings(cls, plan) -> tuple:
         from pn2plc.codegen.stand_ins import MARK as STAND_IN_MARK
+        from pn2plc.native.matiec_limits import zero_delay_warning
 
-        return tuple(f"FB type {name} is an interface-only stand-in in the iec file (it drives no output): "
-                     f"put the real FB type in its place before the program runs a machine"
-                     for name, text in cls.stand_ins(plan).items() if text.startswith(STAND_IN_MARK))
+        late = zero_delay_warning(plan.net)
+        return (() if late is None else (late,)) + tuple(
+            f"FB type {name} is an interface-only stand-in in the iec file (it drives no output): "
+            f"put the real FB type in its place before the program runs a machine"
+            for name, text in cls.stand_ins(plan).items() if text.startswith(STAND_IN_MARK))
 
     @classmethod
     def mapping_extra(cls, plan, options) -> dict:

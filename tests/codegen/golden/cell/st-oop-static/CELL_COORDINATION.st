@@ -145,8 +145,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[2].CANDIDATE THEN
             PN_TRANSITIONS[2].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[2].enabled() THEN
-                IF PN_TRANSITIONS[2].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[2].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;

@@ -7021,8 +7021,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[11].CANDIDATE THEN
             PN_TRANSITIONS[11].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[11].enabled() THEN
-                IF PN_TRANSITIONS[11].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[11].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -7036,8 +7035,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[12].CANDIDATE THEN
             PN_TRANSITIONS[12].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[12].enabled() THEN
-                IF PN_TRANSITIONS[12].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[12].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -7051,8 +7049,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[13].CANDIDATE THEN
             PN_TRANSITIONS[13].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[13].enabled() THEN
-                IF PN_TRANSITIONS[13].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[13].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -7066,8 +7063,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[14].CANDIDATE THEN
             PN_TRANSITIONS[14].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[14].enabled() THEN
-                IF PN_TRANSITIONS[14].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[14].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -7081,8 +7077,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[15].CANDIDATE THEN
             PN_TRANSITIONS[15].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[15].enabled() THEN
-                IF PN_TRANSITIONS[15].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[15].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -7096,8 +7091,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[16].CANDIDATE THEN
             PN_TRANSITIONS[16].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[16].enabled() THEN
-                IF PN_TRANSITIONS[16].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[16].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -7111,8 +7105,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[17].CANDIDATE THEN
             PN_TRANSITIONS[17].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[17].enabled() THEN
-                IF PN_TRANSITIONS[17].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[17].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -7126,8 +7119,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[18].CANDIDATE THEN
             PN_TRANSITIONS[18].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[18].enabled() THEN
-                IF PN_TRANSITIONS[18].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[18].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -7141,8 +7133,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[19].CANDIDATE THEN
             PN_TRANSITIONS[19].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[19].enabled() THEN
-                IF PN_TRANSITIONS[19].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[19].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -7156,8 +7147,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[20].CANDIDATE THEN
             PN_TRANSITIONS[20].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[20].enabled() THEN
-                IF PN_TRANSITIONS[20].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[20].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -7171,8 +7161,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[21].CANDIDATE THEN
             PN_TRANSITIONS[21].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[21].enabled() THEN
-                IF PN_TRANSITIONS[21].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[21].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -7186,8 +7175,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[22].CANDIDATE THEN
             PN_TRANSITIONS[22].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[22].enabled() THEN
-                IF PN_TRANSITIONS[22].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[22].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;

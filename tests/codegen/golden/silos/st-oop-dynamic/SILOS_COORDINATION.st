@@ -233,8 +233,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[11].CANDIDATE THEN
             PN_TRANSITIONS[11].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[11].enabled() THEN
-                IF PN_TRANSITIONS[11].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[11].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -248,8 +247,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[12].CANDIDATE THEN
             PN_TRANSITIONS[12].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[12].enabled() THEN
-                IF PN_TRANSITIONS[12].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[12].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -263,8 +261,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[13].CANDIDATE THEN
             PN_TRANSITIONS[13].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[13].enabled() THEN
-                IF PN_TRANSITIONS[13].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[13].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -278,8 +275,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[14].CANDIDATE THEN
             PN_TRANSITIONS[14].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[14].enabled() THEN
-                IF PN_TRANSITIONS[14].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[14].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -293,8 +289,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[15].CANDIDATE THEN
             PN_TRANSITIONS[15].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[15].enabled() THEN
-                IF PN_TRANSITIONS[15].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[15].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -308,8 +303,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[16].CANDIDATE THEN
             PN_TRANSITIONS[16].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[16].enabled() THEN
-                IF PN_TRANSITIONS[16].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[16].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -323,8 +317,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[17].CANDIDATE THEN
             PN_TRANSITIONS[17].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[17].enabled() THEN
-                IF PN_TRANSITIONS[17].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[17].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -338,8 +331,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[18].CANDIDATE THEN
             PN_TRANSITIONS[18].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[18].enabled() THEN
-                IF PN_TRANSITIONS[18].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[18].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -353,8 +345,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[19].CANDIDATE THEN
             PN_TRANSITIONS[19].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[19].enabled() THEN
-                IF PN_TRANSITIONS[19].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[19].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -368,8 +359,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[20].CANDIDATE THEN
             PN_TRANSITIONS[20].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[20].enabled() THEN
-                IF PN_TRANSITIONS[20].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[20].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -383,8 +373,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[21].CANDIDATE THEN
             PN_TRANSITIONS[21].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[21].enabled() THEN
-                IF PN_TRANSITIONS[21].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[21].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -398,8 +387,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[22].CANDIDATE THEN
             PN_TRANSITIONS[22].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[22].enabled() THEN
-                IF PN_TRANSITIONS[22].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[22].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;

@@ -216,8 +216,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[11].CANDIDATE THEN
             PN_TRANSITIONS[11].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[11].enabled() THEN
-                IF PN_TRANSITIONS[11].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[11].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -231,8 +230,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[12].CANDIDATE THEN
             PN_TRANSITIONS[12].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[12].enabled() THEN
-                IF PN_TRANSITIONS[12].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[12].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -246,8 +244,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[13].CANDIDATE THEN
             PN_TRANSITIONS[13].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[13].enabled() THEN
-                IF PN_TRANSITIONS[13].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[13].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -261,8 +258,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[14].CANDIDATE THEN
             PN_TRANSITIONS[14].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[14].enabled() THEN
-                IF PN_TRANSITIONS[14].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[14].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -276,8 +272,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[15].CANDIDATE THEN
             PN_TRANSITIONS[15].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[15].enabled() THEN
-                IF PN_TRANSITIONS[15].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[15].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -291,8 +286,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[16].CANDIDATE THEN
             PN_TRANSITIONS[16].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[16].enabled() THEN
-                IF PN_TRANSITIONS[16].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[16].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -306,8 +300,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[17].CANDIDATE THEN
             PN_TRANSITIONS[17].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[17].enabled() THEN
-                IF PN_TRANSITIONS[17].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[17].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -321,8 +314,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[18].CANDIDATE THEN
             PN_TRANSITIONS[18].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[18].enabled() THEN
-                IF PN_TRANSITIONS[18].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[18].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -336,8 +328,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[19].CANDIDATE THEN
             PN_TRANSITIONS[19].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[19].enabled() THEN
-                IF PN_TRANSITIONS[19].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[19].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -351,8 +342,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[20].CANDIDATE THEN
             PN_TRANSITIONS[20].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[20].enabled() THEN
-                IF PN_TRANSITIONS[20].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[20].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -366,8 +356,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[21].CANDIDATE THEN
             PN_TRANSITIONS[21].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[21].enabled() THEN
-                IF PN_TRANSITIONS[21].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[21].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
@@ -381,8 +370,7 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[22].CANDIDATE THEN
             PN_TRANSITIONS[22].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[22].enabled() THEN
-                IF PN_TRANSITIONS[22].fire() THEN
-                ELSE
+                IF NOT PN_TRANSITIONS[22].fire() THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;

@@ -22,8 +22,10 @@ for both methods. ``covering`` is the maximally permissive supervisor of
 Limits, said plainly: both need complete state spaces (a memory budget ends
 them with ``complete: false``); siphon control is not maximally permissive in
 general (its permissiveness is counted against the maximally permissive
-deadlock-avoiding supervisor of :mod:`pn2plc.supervisor.liveness`, computed on
-the same state space);
+live supervisor of :func:`pn2plc.supervisor.liveness.live_states`, which avoids
+the partial deadlocks of the ``owners`` too, computed on the same state space;
+the figure of the one that avoids dead states only is given beside it), and
+``covering`` builds that same live supervisor;
 
 A dead marking that marks none of the ``unfinished`` places (for a cell: every
 task instance has finished, :func:`pn2plc.cell.deadlocks.unfinished_phase_places`)
@@ -49,7 +51,7 @@ from pn2plc.analysis.siphons import minimal_siphon_within
 from pn2plc.model import MONITOR, Constraint, PetriNet, with_places_and_transitions
 from pn2plc.supervisor import SupervisorError, decide, synthesize
 from pn2plc.supervisor.covering import NotSeparable, linear_text, separating_constraints
-from pn2plc.supervisor.liveness import blocked_forever, deadlock_avoiding_states
+from pn2plc.supervisor.liveness import blocked_forever, deadlock_avoiding_states, live_states
 
 MAX_ROUNDS = 12
 SIPHONS = "siphons"
@@ -65,7 +67,8 @@ class Prevention:
     deadlock_free: bool | None  # None: a search stopped at a limit
     reason: str | None = None  # why it stopped without a proof
     plant_states: int | None = None
-    live_states: int | None = None  # plant states the maximally permissive supervisor admits
+    live_states: int | None = None  # plant states the maximally permissive live supervisor admits
+    deadlock_avoiding_states: int | None = None  # ... the one that avoids dead states only (partial ones may stay)
     admitted_states: int | None = None  # plant markings the siphon supervisor lets the cell reach
     admitted_are_live: bool | None = None  # every admitted marking is one of the live ones
     supervised_states: int | None = None
@@ -84,14 +87,22 @@ class Prevention:
                 "constraints": [{"name": c.name, "expr": c.text} for c in self.constraints],
                 "siphons": [sorted(s) for s in self.siphons],
                 "permissiveness": {"plant_states": self.plant_states, "live_states": self.live_states,
+                                   "live_states_are": _LIVE_TEXT if self.partial_checked else _DEAD_ONLY_TEXT,
+                                   "deadlock_avoiding_states": self.deadlock_avoiding_states,
                                    "admitted_states": self.admitted_states,
                                    "admitted_are_live": self.admitted_are_live,
                                    "terminal_states": self.terminal_states,
                                    "terminal_states_are": _TERMINAL_TEXT,
-                                   "maximally_permissive": (self.admitted_states == self.live_states)
-                                   if self.admitted_states is not None and self.live_states is not None else None},
+                                   "maximally_permissive": self.maximally_permissive},
                 "memory": {"limit_bytes": self.memory_limit, "peak_bytes": self.memory_peak},
                 "history": self.history}
+
+    @property
+    def maximally_permissive(self) -> bool | None:
+        """Admits every live state and no other (None: not counted)."""
+        if self.admitted_states is None or self.live_states is None:
+            return None
+        return self.admitted_are_live and self.admitted_states == self.live_states
 
     def render(self) -> str:
         lines = [f"deadlock prevention: {_METHOD_TEXT[self.method]}"]
@@ -106,9 +117,13 @@ class Prevention:
         else:
             lines.append(f"  not proven: {self.reason}")
         if self.live_states is not None:
+            kind = "live (no total or partial deadlock)" if self.partial_checked else "deadlock-avoiding"
             lines.append(f"  permissiveness: {self.admitted_states} of the {self.live_states} plant states the "
-                         f"maximally permissive deadlock-avoiding supervisor admits "
-                         f"(plant: {self.plant_states} reachable states)")
+                         f"maximally permissive {kind} supervisor admits "
+                         f"(plant: {self.plant_states} reachable states"
+                         + (f"; avoiding dead states only: {self.deadlock_avoiding_states})"
+                            if self.partial_checked else ")")
+                         + (": maximally permissive" if self.maximally_permissive else ""))
             if self.terminal_states:
                 lines.append(f"  {self.terminal_states} of the admitted states terminal (every task has finished): "
                              "legal final states, not deadlocks, counted in both figures")
@@ -121,6 +136,9 @@ _METHOD_TEXT = {SIPHONS: "siphon-based control (Ezpeleta, Colom, Martinez 1995),
                           "(the vector-covering idea of Chen and Li)"}
 
 
+_LIVE_TEXT = ("the states the maximally permissive supervisor admits when it avoids partial deadlocks (task "
+              "instances blocked forever) as well as dead states")
+_DEAD_ONLY_TEXT = "the states the maximally permissive supervisor admits when it avoids dead states only"
 _TERMINAL_TEXT = ("terminal states where every task has finished, legal final states (not deadlocks), "
                   "counted among the live and the admitted states")
 
@@ -189,7 +207,7 @@ def prevent_deadlocks(plant: PetriNet, *, method: str = SIPHONS, max_states: int
 
 def _prevent(plant, plant_result, method, max_states, budget, max_rounds, unfinished, owners) -> Prevention:
     if method == COVERING:
-        result = _covering(plant, plant_result, unfinished)
+        result = _covering(plant, plant_result, unfinished, owners)
     else:
         result = _siphons(plant, plant_result, max_states, budget, max_rounds, unfinished, owners)
     if result.deadlock_free is None and result.reason is None:
@@ -220,7 +238,7 @@ def _prove(result, plant, plant_result, final, budget, unfinished, owners) -> No
         result.partial_checked = bool(owners)
         result.supervised_states = final.states
     if result.deadlock_free and plant_result.complete:
-        _permissiveness(result, plant, plant_result, final, _terminal(plant_result, unfinished))
+        _permissiveness(result, plant, plant_result, final, _terminal(plant_result, unfinished), owners)
 
 
 def _partial_remains(result, final, owners, budget) -> bool:
@@ -252,14 +270,14 @@ def _partial_text(found, explored, owners) -> str:
             f"{len(explored.sequence_to(found.state))} firing(s) from the initial marking")
 
 
-def _covering(plant, plant_result, unfinished) -> Prevention:
+def _covering(plant, plant_result, unfinished, owners) -> Prevention:
     result = Prevention(supervised=None, constraints=[], siphons=[], rounds=1, deadlock_free=None,
                         method=COVERING)
     if not plant_result.complete:
         result.complete = False
         result.reason = f"the plant's state space is incomplete: {plant_result.reason}"
         return result
-    _, reached = deadlock_avoiding_states(plant_result, _terminal(plant_result, unfinished))
+    _, reached = _live(plant_result, _terminal(plant_result, unfinished), owners)
     if not reached.any():
         result.deadlock_free = False
         result.reason = "every behaviour of the plant can be forced into a deadlock by uncontrollable events"
@@ -357,10 +375,17 @@ def _siphon_round(result, explored, net, supervised, constraints, siphons, unfin
     return False
 
 
-def _permissiveness(result, plant, plant_result, final, terminal) -> None:
-    _, reached = deadlock_avoiding_states(plant_result, terminal)
+def _live(plant_result, terminal, owners):
+    """The maximally permissive supervisor the methods are measured against (and covering builds): live in
+    the sense the final proof checks, so without partial deadlocks when ``owners`` are given."""
+    return live_states(plant_result, owners, terminal) if owners else deadlock_avoiding_states(plant_result, terminal)
+
+
+def _permissiveness(result, plant, plant_result, final, terminal, owners) -> None:
+    _, reached = _live(plant_result, terminal, result.partial_checked and owners)
     result.plant_states = plant_result.states
     result.live_states = int(reached.sum())
+    result.deadlock_avoiding_states = int(deadlock_avoiding_states(plant_result, terminal)[1].sum())
     plant_columns = [result.supervised.place_index[p] for p in plant.place_names]
     projected = {row.tobytes() for row in np.ascontiguousarray(
         final.markings[:, plant_columns].astype(plant_result.markings.dtype))}

@@ -60,7 +60,8 @@ def register(sub) -> None:
                     "reachable deadlock empties gets a monitor place that keeps it marked, repeated until no "
                     "deadlock is reachable. Writes the supervised net (monitor places and their constraints: "
                     "generate and verify take it as it is) and reports its permissiveness against the "
-                    "maximally permissive deadlock-avoiding supervisor. Exit 3 when it cannot be proven.")
+                    "maximally permissive supervisor free of total and partial deadlocks. --max-memory is one "
+                    "budget for all the searches. Exit 3 when it cannot be proven, 4 at a limit.")
     supervise.add_argument("cell", help="cell.yaml")
     supervise.add_argument("-o", "--output", required=True, metavar="NET.yaml", help="the supervised net")
     supervise.add_argument("--map", metavar="MAP.json", help="the map back to the cell (default NET.map.json)")

@@ -7,6 +7,9 @@ the work is done, e.g. every task of a cell has finished); the good set is
 the greatest such set (a fixpoint, removing states until none fails). The maximally permissive supervisor admits the good
 states reachable from the initial marking through good states: the
 yardstick for any deadlock-prevention supervisor, which must admit a subset.
+It avoids dead states only; :func:`live_states` avoids partial deadlocks too
+(some owners blocked forever in a terminal component while others go on),
+the property :func:`blocked_forever` checks and siphon control enforces.
 """
 
 from __future__ import annotations
@@ -24,33 +27,100 @@ def deadlock_avoiding_states(plant: ReachabilityResult,
                              terminal: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """(good, reached) masks over the plant's states; needs the complete state space. ``terminal``: a mask
     of dead states that are legal final states, not deadlocks (default: none)."""
-    if not plant.complete:
-        raise ValueError("the maximally permissive supervisor needs the complete plant state space")
-    n = plant.states
-    uncontrollable = np.array([not is_controllable(t) for t in plant.net.transitions], dtype=bool)
-    src, dst = plant.src, plant.dst
-    is_uc = uncontrollable[plant.transition] if plant.firings else np.zeros(0, dtype=bool)
-    final = np.zeros(n, dtype=bool) if terminal is None else terminal & (plant.out_degree == 0)
-    good = (plant.out_degree > 0) | final
+    graph = _Graph(plant, terminal)
+    good = graph.closed((plant.out_degree > 0) | graph.final)
+    return good, graph.reached(good)
+
+
+def live_states(plant: ReachabilityResult, owners: dict,
+                terminal: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(good, reached) of the maximally permissive supervisor that avoids partial deadlocks as well as dead
+    states: the live states in the sense :func:`blocked_forever` checks (and siphon control enforces).
+
+    ``owners`` as for :func:`blocked_forever`. Besides the conditions of :func:`deadlock_avoiding_states`, a
+    good state lets every owner that is in one of its unfinished places fire one of its transitions again
+    through good states; the greatest such set is found by removing the states that fail and closing the
+    rest again, until nothing changes. Inside it a terminal component (of any supervisor admitting a subset
+    reachable from m0 within it, this one included) lets every unfinished owner fire: no owner is blocked
+    forever. A state left out is one from which some owner can be kept from ever moving again, or an
+    uncontrollable firing leads to one, so every supervisor free of partial deadlocks must leave it out too.
+    """
+    graph = _Graph(plant, terminal)
+    index = plant.net.transition_index
+    places = plant.net.place_index
+    owned = [(np.isin(plant.transition, [index[t] for t in transitions if t in index]),
+              plant.markings[:, [places[p] for p in unfinished if p in places]].any(axis=1))
+             for transitions, unfinished in owners.values()]
+    good = graph.closed((plant.out_degree > 0) | graph.final)
     while True:
-        dst_good = good[dst]
-        bad_uc = np.zeros(n, dtype=bool)
-        np.logical_or.at(bad_uc, src[is_uc & ~dst_good], True)
-        has_good = np.zeros(n, dtype=bool)
-        np.logical_or.at(has_good, src[dst_good], True)
-        new = good & ~bad_uc & (has_good | final)
-        if np.array_equal(new, good):
-            break
-        good = new
-    reached = np.zeros(n, dtype=bool)
-    if n and good[0]:
+        keep = good.copy()
+        for fires, waiting in owned:
+            keep &= ~waiting | graph.reaches(good, fires)
+        keep = graph.closed(keep)
+        if np.array_equal(keep, good):
+            return good, graph.reached(good)
+        good = keep
+
+
+class _Graph:
+    """The plant's firings as arrays, and the fixpoints and searches the supervisors above need."""
+
+    def __init__(self, plant: ReachabilityResult, terminal):
+        if not plant.complete:
+            raise ValueError("the maximally permissive supervisor needs the complete plant state space")
+        self.n = plant.states
+        self.src, self.dst = plant.src, plant.dst
+        uncontrollable = np.array([not is_controllable(t) for t in plant.net.transitions], dtype=bool)
+        self.is_uc = uncontrollable[plant.transition] if plant.firings else np.zeros(0, dtype=bool)
+        self.final = np.zeros(self.n, dtype=bool) if terminal is None else terminal & (plant.out_degree == 0)
+
+    def closed(self, good: np.ndarray) -> np.ndarray:
+        """The greatest subset of ``good`` closed under uncontrollable firings in which every state but a
+        final one keeps a firing."""
+        src, dst = self.src, self.dst
+        while True:
+            dst_good = good[dst]
+            bad_uc = np.zeros(self.n, dtype=bool)
+            np.logical_or.at(bad_uc, src[self.is_uc & ~dst_good], True)
+            has_good = np.zeros(self.n, dtype=bool)
+            np.logical_or.at(has_good, src[dst_good], True)
+            new = good & ~bad_uc & (has_good | self.final)
+            if np.array_equal(new, good):
+                return good
+            good = new
+
+    def _inside(self, good: np.ndarray, reverse: bool = False):
+        from scipy.sparse import csr_matrix
+
+        keep = good[self.src] & good[self.dst]
+        rows, cols = (self.dst[keep], self.src[keep]) if reverse else (self.src[keep], self.dst[keep])
+        # one extra node (the last) as a source linked to the states a search starts from
+        return csr_matrix((np.ones(int(keep.sum()), dtype=np.int8), (rows, cols)), shape=(self.n + 1, self.n + 1))
+
+    def _search(self, graph, starts: np.ndarray) -> np.ndarray:
         from scipy.sparse import csr_matrix
         from scipy.sparse.csgraph import breadth_first_order
 
-        keep = good[src] & good[dst]
-        graph = csr_matrix((np.ones(int(keep.sum()), dtype=np.int8), (src[keep], dst[keep])), shape=(n, n))
-        reached[breadth_first_order(graph, 0, directed=True, return_predecessors=False)] = True
-    return good, reached
+        found = np.zeros(self.n, dtype=bool)
+        if not starts.size:
+            return found
+        link = csr_matrix((np.ones(starts.size, dtype=np.int8), (np.full(starts.size, self.n), starts)),
+                          shape=(self.n + 1, self.n + 1))
+        order = breadth_first_order(graph + link, self.n, directed=True, return_predecessors=False)
+        found[order[order < self.n]] = True
+        return found
+
+    def reached(self, good: np.ndarray) -> np.ndarray:
+        """The good states reachable from the initial marking through good states."""
+        if not self.n or not good[0]:
+            return np.zeros(self.n, dtype=bool)
+        return self._search(self._inside(good), np.array([0]))
+
+    def reaches(self, good: np.ndarray, fires: np.ndarray) -> np.ndarray:
+        """The good states from which a firing marked in ``fires`` between good states can be reached
+        through good states."""
+        starts = np.unique(self.src[fires & good[self.src] & good[self.dst]])
+        return self._search(self._inside(good, reverse=True), starts) & good
 
 
 @dataclass(frozen=True)

@@ -124,18 +124,18 @@ def test_siphon_control_frees_t1_and_t2_while_t3_runs(tmp_path):
     assert find_deadlocks(built, net=prevention.supervised).deadlocks == []
 
 
-def test_supervise_does_not_claim_a_proof_over_a_partial_deadlock(tmp_path, capsys):
+def test_supervise_proves_both_methods_over_partial_deadlocks(tmp_path, capsys):
+    """The covering method's legal set is the live one (no partial deadlock either), so both methods give a
+    supervisor that the final proof, which searches partial deadlocks, accepts."""
     _built(CIRCULAR_WAIT_BESIDE_A_LOOP, tmp_path)
     output = tmp_path / "supervised.yaml"
-    assert main(["cell", "supervise", str(tmp_path / "cell.yaml"), "-o", str(output), "--method", COVERING]) == 3
-    text = capsys.readouterr().out
-    assert "proven on the state space" not in text
-    assert ("not proven: a partial deadlock remains (T1.t1 in phase 'has_a', T2.t2 in phase 'has_b' "
-            "blocked forever while the rest goes on") in text
-    assert not output.exists() and not (tmp_path / "supervised.map.json").exists()
-    assert main(["cell", "supervise", str(tmp_path / "cell.yaml"), "-o", str(output)]) == 0
-    assert "proven on the state space: no reachable deadlock, total or partial" in capsys.readouterr().out
-    assert output.exists()
+    for method in (COVERING, SIPHONS):
+        assert main(["cell", "supervise", str(tmp_path / "cell.yaml"), "-o", str(output), "--method", method]) == 0
+        text = capsys.readouterr().out
+        assert "proven on the state space: no reachable deadlock, total or partial" in text
+        assert "avoiding dead states only: 16" in text
+        assert output.exists()
+        output.unlink()
 
 
 def test_partial_deadlocks_respect_the_memory_budget(tmp_path):

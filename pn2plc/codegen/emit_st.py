@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.codegen.render import datatype_view, interface_view, pou_view, render
 
 

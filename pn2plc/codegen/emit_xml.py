@@ -16,7 +16,7 @@ from __future__ import annotations
 import re
 import uuid
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.errors import Pn2plcError
 from pn2plc.codegen.render import (datatype_view, interface_view, method_view, plain_text, pou_view,
                                    property_view, render, xml_attr, xml_text)

@@ -38,7 +38,7 @@ from pathlib import Path
 
 import orjson
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.codegen import targets
 from pn2plc.codegen.names import comment_text, file_stem, too_long
 from pn2plc.codegen.oop import ALLOC_FAULT

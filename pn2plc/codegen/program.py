@@ -3,7 +3,7 @@ the mapping from net elements to its variables and body lines."""
 
 from __future__ import annotations
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.codegen.names import comment_text
 from pn2plc.codegen.plan import NetPlan
 from pn2plc.codegen.printer import Lines, StPrinter

@@ -6,7 +6,7 @@ from functools import lru_cache
 
 import jinja2
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.resources import templates_dir
 
 _KEYWORD = {"program": "PROGRAM", "functionBlock": "FUNCTION_BLOCK", "function": "FUNCTION"}

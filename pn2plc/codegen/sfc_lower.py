@@ -23,7 +23,7 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.codegen.names import Namer, comment_text
 from pn2plc.errors import Pn2plcError
 

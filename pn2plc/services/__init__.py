@@ -2,7 +2,7 @@
 
 ``load_spec`` reads one spec (``library/services/README.md`` documents the
 format); ``Library`` finds specs by type name and orders their dependencies;
-``build_pou`` turns a spec into a POU of the IEC model (``pn2plc.codegen.iec``)
+``build_pou`` turns a spec into a POU of the IEC model (``pn2plc.iec``)
 with an SFC body (``form="sfc"``, codesys target) or the same ECSFC translated
 to ST (``form="st"``); ``bind_instances`` checks a net's ``instances`` against
 the library and gives their input assignments.

@@ -1,4 +1,4 @@
-"""FB specs -> POUs and interfaces of the IEC model (``pn2plc.codegen.iec``).
+"""FB specs -> POUs and interfaces of the IEC model (``pn2plc.iec``).
 
 ``form="sfc"``: a service FB's body is the ECSFC as an SFC network whose step
 actions are POU actions ``A_<step>`` (qualifier N), each guarded by the step
@@ -8,46 +8,27 @@ is left. ``form="st"``: the same chart translated to ST (``st_form``).
 
 from __future__ import annotations
 
-import re
-
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.codegen.names import comment_text
 from pn2plc.errors import Pn2plcError
+from pn2plc.iec.from_st import type_from_text
 from pn2plc.services import ecsfc, st_form
 from pn2plc.services.spec import FbSpec, VarSpec
+from pn2plc.st.errors import StError
 
 FORMS = ("sfc", "st")
-_IDENT = r"[A-Za-z_][A-Za-z0-9_]*"
-_ARRAY = re.compile(r"^ARRAY\s*\[(.+)\]\s*OF\s+(.+)$", re.IGNORECASE | re.DOTALL)
-_POINTER = re.compile(r"^POINTER\s+TO\s+(.+)$", re.IGNORECASE | re.DOTALL)
 
 
 def parse_type(text: str, where=None) -> iec.Type:
-    """IEC type text -> model type: elementary, FB/struct name, POINTER TO, ARRAY[..] OF."""
-    text = text.strip()
-    m = _POINTER.match(text)
-    if m:
-        return iec.Pointer(parse_type(m.group(1), where))
-    m = _ARRAY.match(text)
-    if m:
-        ranges = []
-        for part in m.group(1).split(","):
-            lo, sep, hi = part.partition("..")
-            try:
-                ranges.append((int(lo), int(hi)))
-            except ValueError:
-                raise _type_error(text, where, "array bounds must be integer literals") from None
-        return iec.Array(tuple(ranges), parse_type(m.group(2), where))
-    if re.fullmatch(_IDENT, text):
-        upper = text.upper()
-        return iec.Elementary(upper) if upper in iec.ELEMENTARY else iec.Derived(text)
-    raise _type_error(text, where, "supported: elementary types, FB/type names, POINTER TO, ARRAY[a..b] OF")
-
-
-def _type_error(text, where, detail):
-    if where is not None:
-        return where.error(f"type '{text}' is not supported ({detail})")
-    return Pn2plcError(f"type '{text}' is not supported ({detail})")
+    """IEC type text -> model type (elementary, FB/struct name, POINTER TO, ARRAY[..] OF), read by
+    the runtime's ST parser; an error is located at ``where`` (a spec element) when given."""
+    try:
+        return type_from_text(text)
+    except StError as exc:
+        message = f"type '{text.strip()}' is not supported ({exc.message})"
+        if where is not None:
+            raise where.error(message) from None
+        raise Pn2plcError(message) from None
 
 
 def _var(v: VarSpec) -> iec.Variable:

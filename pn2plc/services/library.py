@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.errors import ModelError, Pn2plcError
 from pn2plc.resources import library_dir
 from pn2plc.services.build import build_interface, build_pou

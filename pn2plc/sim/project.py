@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.errors import Pn2plcError
 from pn2plc.services.library import Library, bind_instances
 

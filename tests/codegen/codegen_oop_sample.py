@@ -3,7 +3,7 @@
 modifiers, a property with GET and SET, POINTER TO, an action, an SFC program
 with a divergence, a jump and timed actions)."""
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 
 BOOL, INT, DINT = iec.Elementary("BOOL"), iec.Elementary("INT"), iec.Elementary("DINT")
 

@@ -6,7 +6,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 
 from tests.codegen.codegen_oop_sample import sample_project
 from tests.codegen.codegen_tscheck import problems
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.codegen.emit_st import pou_text
 from pn2plc.codegen.emit_xml import emit
 from pn2plc.errors import Pn2plcError

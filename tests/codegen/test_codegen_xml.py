@@ -205,7 +205,7 @@ def test_sfc_layout():
 
 
 def test_sfc_in_plain_tc6_validates():
-    from pn2plc.codegen import iec
+    from pn2plc import iec
 
     project = sample_project()
     sfc_only = iec.Project("seq", (), (project.pou("SEQUENCE"),))
@@ -215,7 +215,7 @@ def test_sfc_in_plain_tc6_validates():
 
 
 def test_sfc_unreachable_step_is_refused():
-    from pn2plc.codegen import iec
+    from pn2plc import iec
 
     body = iec.SfcBody((iec.SfcStep("A", initial=True), iec.SfcStep("B")), ())
     pou = iec.Pou("P", "program", (), body)
@@ -227,7 +227,7 @@ def test_sfc_unreachable_step_is_refused():
 
 @pytest.mark.parametrize("vendor", [True, False], ids=["codesys", "plcopen"])
 def test_emitted_sfc_runs_in_the_iec_runtime(vendor):
-    from pn2plc.codegen import iec
+    from pn2plc import iec
     from pn2plc.st import Runtime, load_project_text
 
     seq = sample_project().pou("SEQUENCE")

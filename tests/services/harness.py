@@ -11,7 +11,7 @@ program calls it (``always=True``: in every scan).
 
 from __future__ import annotations
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.services.build import parse_type
 from pn2plc.services.library import Library
 

@@ -7,7 +7,7 @@ the coordination program). ST: the independent tree-sitter grammar, on the
 
 import pytest
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.services.library import Library
 from tests.codegen.codegen_tscheck import problems, xml_st_units
 from tests.codegen.codegen_xmlcheck import check_file

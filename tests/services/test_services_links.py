@@ -3,7 +3,7 @@
 
 import pytest
 
-from pn2plc.codegen import iec
+from pn2plc import iec
 from pn2plc.errors import Pn2plcError
 from pn2plc.services.library import Library, bind_instances, codegen_catalog, default_folders
 

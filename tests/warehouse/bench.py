@@ -10,8 +10,8 @@ back through the runtime, as an HMI could.
 
 from __future__ import annotations
 
+from pn2plc import iec
 from pn2plc.codegen.emit_st import emit
-from pn2plc.codegen import iec
 from pn2plc.resources import library_dir
 from pn2plc.services.library import Library
 

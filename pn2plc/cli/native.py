@@ -30,7 +30,13 @@ def toolchain(args, targets):
 
 def native_factory(args, net, chosen):
     """options -> a NativeEngine of ``net``, the toolchain located once for all variants."""
+    import sys
+
     from pn2plc.native import NativeEngine
+    from pn2plc.native.matiec_limits import zero_delay_warning
 
     tools = toolchain(args, [options.target for options in chosen])
+    late = zero_delay_warning(net)
+    if late is not None:  # before the build and the run, not after a divergence
+        sys.stderr.write(f"pn2plc: warning: {late}\n")
     return lambda options: NativeEngine(net, options, tools)

@@ -1,0 +1,176 @@
+"""Instance bindings written as VAR_IN_OUT (a target's ``bindings = "in_out"``): the FB that binds
+an instance gets it as a VAR_IN_OUT, and every call of that FB passes it (IEC 61131-3 requires a
+VAR_IN_OUT at every call). The emitted file is read back by a parser of this test's own, and the
+embedded runtime runs the in_out form trace-identical with the reference engine."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from pn2plc.cli.common import supervised
+from pn2plc.codegen import generate
+from pn2plc.codegen.fb_pins import in_out_pin
+from pn2plc.codegen.targets import base
+from pn2plc.codegen.targets.iec import Iec
+from pn2plc.equivalence import Options, verify_exhaustive, verify_random
+from pn2plc.errors import ModelError
+from pn2plc.io import load_net
+
+ROOT = Path(__file__).resolve().parents[2]
+SILOS = ROOT / "examples" / "silos" / "net.yaml"
+IN_OUT = "iec-in-out"
+
+
+class IecInOut(Iec):
+    """The iec dialect with in_out bindings: ed. 2, no EXTENDS, ed. 2 stand-ins in the file."""
+
+    name = IN_OUT
+    bindings = "in_out"
+
+
+@pytest.fixture
+def in_out_target(monkeypatch):
+    monkeypatch.setitem(base._REGISTRY, IN_OUT, IecInOut)
+    return IN_OUT
+
+
+SERVICES = {"FILLING": "FILL_SVC", "EMPTYING": "EMPTY_SVC", "HEATING": "HEAT_SVC", "MIXING": "MIX_SVC"}
+
+
+def one_silo_type(tmp_path, silo_type: str = "SILO"):
+    """The supervised silo net with all four silos of one FB type (ed. 2 has no common base type), its
+    service FB types renamed (the shipped library's FILLING works on SILO, HEATING on the silo with
+    heater: a net binding them otherwise is refused before any target)."""
+    text = SILOS.read_text().replace("{type: SILO_WITH_MIXER_AND_HEATER}", f"{{type: {silo_type}}}")
+    text = text.replace("{type: SILO}", f"{{type: {silo_type}}}")
+    for old, new in SERVICES.items():
+        text = text.replace(f"type: {old},", f"type: {new},")
+    path = tmp_path / "net.yaml"
+    path.write_text(text)
+    return supervised(load_net(str(path)))
+
+
+# --- a reader of the emitted file, independent of pn2plc's own parser ----------------------------
+
+POU = re.compile(r"^(FUNCTION_BLOCK|PROGRAM) (\w+)\n(.*?)^END_\1", re.M | re.S)
+SECTION = re.compile(r"^(VAR_INPUT|VAR_OUTPUT|VAR_IN_OUT|VAR)\n(.*?)^END_VAR", re.M | re.S)
+DECLARATION = re.compile(r"^\s*(\w+) : (\w+)\b", re.M)
+CALL = re.compile(r"^\s*(\w+)\((.*)\);\s*$", re.M)
+
+
+def read_back(text: str) -> dict:
+    """{pou: {"sections": {section: {name: type}}, "calls": [(callee, {pin: value})]}}."""
+    pous = {}
+    for kind, name, body in POU.findall(text):
+        sections = {}
+        for section, lines in SECTION.findall(body):
+            sections.setdefault(section, {}).update(dict(DECLARATION.findall(lines)))
+        calls = [(callee, dict(arg.split(" := ", 1) for arg in re.split(r", (?=\w+ := )", args)) if args else {})
+                 for callee, args in CALL.findall(body)]
+        pous[name] = {"kind": kind, "sections": sections, "calls": calls}
+    return pous
+
+
+def missing_in_outs(text: str) -> list:
+    """(caller, instance, pin) for every call of an FB instance that does not pass one of the FB
+    type's VAR_IN_OUT pins: IEC 61131-3 requires each at every call."""
+    pous = read_back(text)
+    missing = []
+    for caller, pou in pous.items():
+        instances = pou["sections"].get("VAR", {})
+        for callee, args in pou["calls"]:
+            fb_type = instances.get(callee)
+            if fb_type not in pous:
+                continue
+            for pin in pous[fb_type]["sections"].get("VAR_IN_OUT", {}):
+                if pin not in args:
+                    missing.append((caller, callee, pin))
+    return missing
+
+
+# --- the name rule --------------------------------------------------------------------------------
+
+def test_the_in_out_pin_is_the_key_in_upper_case_unless_a_type_has_that_name():
+    assert in_out_pin("silo", frozenset({"FILLING"})) == "SILO"
+    assert in_out_pin("silo", frozenset({"SILO", "FILLING"})) == "SILO_IO"
+    assert in_out_pin("Silo", frozenset({"SILO", "SILO_IO"})) == "SILO_IO_IO"
+
+
+# --- the emitted code -------------------------------------------------------------------------------
+
+def test_every_call_of_a_binding_fb_passes_its_bound_instance(in_out_target, tmp_path):
+    net = one_silo_type(tmp_path)
+    project = generate(net, target=in_out_target, style="flat")
+    (_name, data), = project.files.items()
+    text = data.decode()
+    pous = read_back(text)
+    program = pous[project.plan.program]
+    # the contract and the stand-in: VAR_IN_OUT SILO_IO : SILO (SILO names the FB type, so _IO)
+    for fb_type in SERVICES.values():
+        assert pous[fb_type]["sections"]["VAR_IN_OUT"] == {"SILO_IO": "SILO"}, fb_type
+        assert "SILO_IO" not in pous[fb_type]["sections"].get("VAR_INPUT", {})
+    assert "VAR_IN_OUT SILO_IO : SILO - the bound instance, passed by the program at every call" in text
+    # no pointer, no initialiser, no assignment of the binding
+    assert "REF(" not in text and "PTSILO" not in text and "SILO_IO :=" not in text.split("END_VAR")[0]
+    expected = {original: spec["silo"] for original, spec in net.instances.items() if "silo" in spec}
+    called = {callee: args for callee, args in program["calls"] if callee in expected}
+    assert set(called) == set(expected)  # every binding FB is called (each has a request)
+    for callee, args in program["calls"]:
+        if callee in expected:
+            assert args["SILO_IO"] == expected[callee], callee
+    assert missing_in_outs(text) == []
+    # the calls the scan writer makes while a service runs (NSERVICES > 0) are these calls
+    assert re.search(r"IF REQ_FIL1 OR \(FIL1\.NSERVICES > 0\) THEN\n\s*FIL1\(REQ_FILL := REQ_FIL1, "
+                     r"SILO_IO := S1\);", text)
+
+
+def test_the_reader_finds_a_call_that_omits_the_in_out_argument(in_out_target, tmp_path):
+    """The check above can fail: one call site without its VAR_IN_OUT argument is found."""
+    project = generate(one_silo_type(tmp_path), target=in_out_target, style="flat")
+    (_name, data), = project.files.items()
+    text = data.decode()
+    mutant = text.replace("EMP4(REQ_EMPTY := REQ_EMP4, SILO_IO := S4);", "EMP4(REQ_EMPTY := REQ_EMP4);", 1)
+    assert mutant != text
+    assert missing_in_outs(mutant) == [(project.plan.program, "EMP4", "SILO_IO")]
+
+
+def test_a_pin_bound_to_instances_of_two_types_is_refused_where_there_is_no_extends(in_out_target):
+    """The silo net binds FILLING's silo to S1 (SILO) and to S2 (SILO_WITH_MIXER_AND_HEATER): one
+    VAR_IN_OUT cannot take both in ed. 2."""
+    net = supervised(load_net(str(SILOS)))
+    with pytest.raises(ModelError) as caught:
+        generate(net, target=in_out_target, style="flat")
+    error = caught.value
+    assert error.element == "instance 'FIL2'" and error.key == ("silo",)
+    assert "VAR_IN_OUT SILO_IO of FILLING" in error.message
+    assert "FIL1 binds it to S1 (SILO)" in error.message
+    assert "FIL2 to S2 (SILO_WITH_MIXER_AND_HEATER)" in error.message
+
+
+def test_the_pointer_targets_keep_their_pointer_pins():
+    net = supervised(load_net(str(SILOS)))
+    plcopen = generate(net, target="plcopen", style="flat")
+    assert all(not inst.in_outs for inst in plcopen.plan.instances)
+    assert b"FIL1.PTSILO := REF(S1);" in next(iter(plcopen.files.values()))
+
+
+def test_the_iec_target_refuses_a_binding_naming_the_instance():
+    net = supervised(load_net(str(SILOS)))
+    with pytest.raises(ModelError, match=r"cannot bind pointer pin PTSILO of instance FIL1 to S1: .*VAR_IN_OUT") as caught:
+        generate(net, target="iec", style="flat")
+    assert caught.value.element == "instance 'FIL1'"
+
+
+# --- the embedded runtime runs the in_out form as the reference engine -------------------------------
+
+def test_the_in_out_form_runs_in_the_embedded_runtime_as_the_reference(in_out_target, tmp_path):
+    net = one_silo_type(tmp_path, "TANK")  # pin SILO: no type has that name here
+    options = Options(target=in_out_target, style="flat")
+    result = verify_random(net, options, runs=4, seed=3)
+    assert result.passed, result.divergence.describe(net)
+    assert result.fired == set(range(len(net.transitions)))
+    result = verify_exhaustive(net, options, max_cases=4096)
+    assert result.passed, result.divergence.describe(net)

@@ -13,8 +13,8 @@ Beremiz and OpenPLC) accepts, in this order (the README describes it):
    ``TASK PN_TASK(INTERVAL := <--dt>, PRIORITY := 0)`` and the program instance
    ``PN_PROGRAM`` (matiec names it ``PN_RESOURCE__PN_PROGRAM`` in C).
 
-Standard FBs (TON, CTU ...) are the compiler's own. Statements print as on the
-other targets except an IF with an empty THEN branch (:class:`IecPrinter`). Pointer bindings are refused:
+Standard FBs (TON, CTU ...) are the compiler's own; statements print as on the
+other targets. Pointer bindings are refused:
 ed. 2 has no pointers, and matiec's C generator (checked with the 2024-10
 snapshot, 6bb2c33) crashes on ``REF()`` of an FB instance and on an FB instance
 passed as a VAR_IN_OUT alike, so neither binding form (``bindings``) compiles there.
@@ -24,25 +24,9 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from pn2plc.codegen.printer import StPrinter
-from pn2plc.codegen.statements import Here, If
 from pn2plc.codegen.targets.base import configuration_of, register
 from pn2plc.codegen.targets.plcopen import Plcopen
 from pn2plc.errors import ModelError
-
-
-class IecPrinter(StPrinter):
-    """ed. 2's grammar (matiec) wants a statement after THEN: an IF whose THEN branch
-    prints nothing (a rising-edge firing that changes no marking) is written with the
-    condition negated, ``IF NOT (c) THEN <else> END_IF;``."""
-
-    def if_(self, node: If) -> int:
-        (condition, body), *more = node.branches
-        if not more and node.orelse is not None and isinstance(body, (list, tuple)) \
-                and all(isinstance(statement, Here) for statement in body):
-            return super().if_(If(((f"NOT ({condition})", [*body, *node.orelse]),)))
-        return super().if_(node)
-
 
 
 @register
@@ -53,10 +37,6 @@ class Iec(Plcopen):
     help = "one plain IEC 61131-3 .st file with its configuration (flat style only; matiec compiles it)"
     container = "st-file"
     identifier_limit = None  # matiec documents none
-
-    @classmethod
-    def printer(cls):
-        return IecPrinter
 
     @classmethod
     def check_plan(cls, plan) -> None:

@@ -132,7 +132,8 @@ def test_covering_supervisor_is_maximally_permissive_where_siphons_are_not():
     from pn2plc.cell.generator import random_cell_yaml
 
     built = build_cell(parse_cell_yaml(random_cell_yaml(3, 3, 1, seed=18, max_acquired=3, two_parts=0.3,
-                                                        timed=0.0, tests=0.0, disjunctions=0.0), "random.yaml"))
+                                                        timed=0.0, tests=0.0, disjunctions=0.0, cross_tests=0.0),
+                                       "random.yaml"))
     siphons = prevent_deadlocks(built.net)
     covering = prevent_deadlocks(built.net, method="covering")
     assert siphons.deadlock_free and covering.deadlock_free
@@ -160,7 +161,7 @@ def test_a_siphon_empty_from_the_start_is_not_controlled():
     from pn2plc.cell.generator import random_cell_yaml
 
     built = build_cell(parse_cell_yaml(random_cell_yaml(2, 2, 1, seed=126, max_acquired=2, two_parts=0.0,
-                                                        timed=0.0, disjunctions=0.0), "random.yaml"))
+                                                        timed=0.0, disjunctions=0.0, cross_tests=0.0), "random.yaml"))
     assert find_deadlocks(built).deadlocks
     prevention = prevent_deadlocks(built.net)
     assert prevention.deadlock_free, prevention.reason

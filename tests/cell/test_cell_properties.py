@@ -6,13 +6,18 @@ phase and the instances it holds. A task row fires with a choice of instances
 for each link (the held ones, or any ``count`` of them), and each instance
 involved reacts as a maximal step: every part that has rows on the event
 takes one of them (or stays, when its state has no row on the event), and at
-least one part moves. Its reachable graph must be the net's, marking for
-marking and firing for firing, and every dead state must be reported.
+least one part moves. A state test ``B.s`` in a row's condition is met by any
+instance of B in state (phase) s, each such instance a firing of its own (the
+block's own tests: the same instance only). Its reachable graph must be the
+net's, marking for marking and firing for firing (with multiplicity), and
+every dead state must be reported.
 """
 
 import itertools
+import math
 from collections import Counter
 
+import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
@@ -44,7 +49,10 @@ class Simulator:
                     out[k] = s
         return out
 
-    def reactions(self, resource, event, states):
+    def reactions(self, resource, event, instance, state):
+        """(new states of ``instance``, number of ways) for each way it reacts to ``event`` in ``state``."""
+        resources, _ = state
+        states = dict(((r, i), s) for r, i, s in resources)[(resource.name, instance)]
         parts = self._parts(resource, states)
         options, any_rows = [], False
         for k, comp in enumerate(resource.components):
@@ -54,29 +62,40 @@ class Simulator:
                 continue
             any_rows = True
             here = parts[k]
-            firing = [r for r in rows if r.source == here and all(
-                self._holds(resource.name, test, states) for alt in r.alternatives
-                if alt.events == (event,) for test in alt.tests)]
+            firing = [(k, r, ways) for r in rows if r.source == here
+                      for ways in [self.ways(r.alternatives, event, resource.name, instance, state)] if ways]
             if firing:
-                options.append([(k, r) for r in firing])
+                options.append(firing)
             elif not any(r.source == here for r in rows):
-                options.append([(k, None)])
+                options.append([(k, None, 1)])
             else:
                 return []
         out = []
         for combo in itertools.product(*options):
-            if any(r is not None for _, r in combo):
+            if any(r is not None for _, r, _ in combo):
                 new = dict(parts)
-                for k, r in combo:
+                for k, r, _ in combo:
                     if r is not None:
                         new[k] = f"{r.source}|{r.index}" if r.delay_ms else r.target
-                out.append(tuple(sorted(new.values())))
+                out.append((tuple(sorted(new.values())), math.prod(w for _, _, w in combo)))
         return out if any_rows else []
 
-    def _holds(self, own, test, states):
-        block, state = test
-        assert block == own  # the generated cells only test their own states
-        return state in states
+    def ways(self, alternatives, event, own_block, own_instance, state):
+        """In how many ways the state tests of the alternatives on ``event`` hold: per test, the instances
+        of the tested block in that state (of the block itself, only its own instance)."""
+        total = 0
+        for alt in alternatives:
+            if alt.events != (event,):
+                continue
+            total += math.prod(len(self.witnesses(test, own_block, own_instance, state)) for test in alt.tests)
+        return total
+
+    def witnesses(self, test, own_block, own_instance, state):
+        block, name = test
+        resources, tasks = state
+        found = [i for r, i, states in resources if r == block and name in states]
+        found += [i for t, i, phase, _ in tasks if t == block and phase == name]
+        return [i for i in found if block != own_block or i == own_instance]
 
     def successors(self, marking):
         resources, tasks = marking
@@ -90,13 +109,16 @@ class Simulator:
                     continue
                 for alt in row.alternatives:
                     event = alt.events[0] if alt.events else None
+                    tested = math.prod(len(self.witnesses(test, tname, ti, marking)) for test in alt.tests)
+                    if not tested:
+                        continue
                     links = task.links_of(event) if event else ()
                     choices = [[held_map[l.resource]] if l.resource in held_map and l.role != "acquire"
                                else list(itertools.combinations(self.inst[l.resource], l.count)) for l in links]
                     for subsets in itertools.product(*choices):
                         involved = [(l, i) for l, s in zip(links, subsets) for i in s]
-                        reacts = [[((l.resource, i), new) for new in self.reactions(
-                            self.cell.resource(l.resource), l.resource_event, rstate[(l.resource, i)])]
+                        reacts = [[((l.resource, i), new, ways) for new, ways in self.reactions(
+                            self.cell.resource(l.resource), l.resource_event, i, marking)]
                             for l, i in involved]
                         after = dict(held_map)
                         for l, s in zip(links, subsets):
@@ -106,10 +128,11 @@ class Simulator:
                                 del after[l.resource]
                         for combo in itertools.product(*reacts):
                             new_r = dict(rstate)
-                            new_r.update(dict(combo))
+                            new_r.update({key: new for key, new, _ in combo})
                             new_tasks = list(tasks)
                             new_tasks[n] = (tname, ti, row.target, tuple(sorted(after.items())))
-                            out.append((tuple((r, i, new_r[(r, i)]) for r, i, _ in resources), tuple(new_tasks)))
+                            ways = tested * math.prod(w for _, _, w in combo)
+                            out += [(tuple((r, i, new_r[(r, i)]) for r, i, _ in resources), tuple(new_tasks))] * ways
         linked = {(l.resource, l.resource_event) for t in self.cell.tasks for l in t.links}
         for n, (rname, ri, states) in enumerate(resources):
             resource = self.cell.resource(rname)
@@ -117,10 +140,10 @@ class Simulator:
                       if alt.events and alt.events[0] not in resource.requests
                       and (rname, alt.events[0]) not in linked}
             for event in sorted(events):
-                for new in self.reactions(resource, event, states):
+                for new, ways in self.reactions(resource, event, ri, marking):
                     new_r = list(resources)
                     new_r[n] = (rname, ri, new)
-                    out.append((tuple(new_r), tasks))
+                    out += [(tuple(new_r), tasks)] * ways
             for s in states:  # a timed row ends
                 if "|" in s:
                     row = resource.rows[int(s.split("|")[1])]
@@ -170,12 +193,12 @@ cells = st.builds(lambda k, m, v, seed, ti: random_cell_yaml(k, m, v, seed=seed,
 MAX_STATES = 4_000  # the simulator is plain Python: larger cells are left to the bench
 
 
-@settings(max_examples=20)
-@given(cells)
-def test_unfolding_equals_direct_coloured_simulation(text):
+def _same_as_simulation(text) -> bool:
+    """Check the unfolded net of ``text`` against the simulator; False when the net is too large to compare."""
     built = build_cell(parse_cell_yaml(text, "random.yaml"))
     result = explore(built.net, max_states=MAX_STATES)
-    assume(result.complete)
+    if not result.complete:
+        return False
     simulator = Simulator(built.cell)
     start = simulator.initial()
     seen, frontier, edges, dead = {start}, [start], Counter(), []
@@ -195,15 +218,31 @@ def test_unfolding_equals_direct_coloured_simulation(text):
     report = find_deadlocks(built, max_states=MAX_STATES)
     total = [d for d in report.deadlocks if not d.partial]  # partial ones: tests/cell/test_cell_partial.py
     assert len(total) + report.terminations == len(dead)
-    blocked = {frozenset((t, i, p) for t, i, p, _ in s[1] if built.cell.block(t).rows) for s in dead}
+    blocked = {frozenset((t, i, p) for t, i, p, *_ in s[1] if built.cell.block(t).rows) for s in dead}
     assert {frozenset((v.task, v.instance, v.phase) for v in d.tasks) for d in total} <= blocked
+    return True
+
+
+@settings(max_examples=20)
+@given(cells)
+def test_unfolding_equals_direct_coloured_simulation(text):
+    assume(_same_as_simulation(text))
+
+
+@pytest.mark.parametrize("seed", [5, 11, 23])
+def test_tests_of_other_blocks_states_against_the_simulation(seed):
+    """Every task's first acquisition and restart test another block's state or phase (read arcs on any of
+    its instances): the net must fire them exactly when, and as often as, the simulator does."""
+    text = random_cell_yaml(3, 2, 2, seed=seed, cross_tests=1.0, task_instances=1)
+    assert " and R" in text and " and T" in text
+    assert _same_as_simulation(text)
 
 
 def test_generated_cells_deadlock_and_are_reported():
     """Two tasks taking two machines in opposite orders: the generator finds such a cell, and the report
     names the circular wait (the property above checks the count on every random cell)."""
     for seed in range(200):
-        text = random_cell_yaml(2, 2, 1, seed=seed, max_acquired=2, two_parts=0.0, timed=0.0)
+        text = random_cell_yaml(2, 2, 1, seed=seed, max_acquired=2, two_parts=0.0, timed=0.0, cross_tests=0.0)
         built = build_cell(parse_cell_yaml(text, "random.yaml"))
         report = find_deadlocks(built)
         if report.deadlocks:

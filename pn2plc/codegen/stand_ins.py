@@ -43,7 +43,7 @@ def stand_in_texts(plan: NetPlan, target: str, *, extends: bool = False) -> dict
 
     texts = {name: f"TYPE\n    {name} : ({', '.join(values)});\nEND_TYPE"
              for name, values in sorted(enumerated_types(interfaces).items())}
-    for fb in sorted(interfaces, key=lambda fb: fb.type.upper()):
+    for fb in declaration_order(interfaces, bases):
         base = bases.get(fb.type.upper())
         lines = [MARK, f"FUNCTION_BLOCK {fb.type}" + (f" EXTENDS {base}" if base else "")]
         have = inherited(fb.type)
@@ -61,3 +61,22 @@ def stand_in_texts(plan: NetPlan, target: str, *, extends: bool = False) -> dict
         lines.append("END_FUNCTION_BLOCK")
         texts[fb.type] = "\n".join(lines)
     return texts
+
+
+def declaration_order(interfaces, bases: dict) -> list:
+    """The stand-ins in name order, except that a type comes after its base and after the types
+    its pointer and in_out pins name: matiec reads declarations in order (``VAR_IN_OUT SILO : TANK``
+    before TANK is a syntax error there). Types that name each other keep name order among themselves."""
+    import networkx as nx
+
+    by_type = {fb.type.upper(): fb for fb in interfaces}
+    graph = nx.DiGraph()
+    graph.add_nodes_from(by_type)
+    for fb in interfaces:
+        named = [t.upper() for pin in fb.inputs.values() for t in pin.pointees]
+        named += [bases[fb.type.upper()].upper()] if fb.type.upper() in bases else []
+        graph.add_edges_from((t, fb.type.upper()) for t in named if t in by_type and t != fb.type.upper())
+    cycles = nx.condensation(graph)
+    first = {c: min(cycles.nodes[c]["members"]) for c in cycles}
+    order = nx.lexicographical_topological_sort(cycles, key=first.__getitem__)
+    return [by_type[name] for c in order for name in sorted(cycles.nodes[c]["members"])]

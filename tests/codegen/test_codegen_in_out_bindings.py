@@ -122,6 +122,8 @@ def test_every_call_of_a_binding_fb_passes_its_bound_instance(in_out_target, tmp
         if callee in expected:
             assert args["SILO_IO"] == expected[callee], callee
     assert missing_in_outs(text) == []
+    # the bound type is declared before the FB types that take it (matiec reads declarations in order)
+    assert text.index("FUNCTION_BLOCK SILO\n") < min(text.index(f"FUNCTION_BLOCK {t}\n") for t in SERVICES.values())
     # the calls the scan writer makes while a service runs (NSERVICES > 0) are these calls
     assert re.search(r"IF REQ_FIL1 OR \(FIL1\.NSERVICES > 0\) THEN\n\s*FIL1\(REQ_FILL := REQ_FIL1, "
                      r"SILO_IO := S1\);", text)

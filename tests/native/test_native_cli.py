@@ -60,3 +60,27 @@ def test_without_gcc_verify_native_says_what_to_install(toolchain, mutex, monkey
     assert main(["verify", str(mutex), "--executor", "native", "--target", "iec",
                  *native_options(toolchain)]) == 2
     assert "apt-get install gcc" in capsys.readouterr().err
+
+
+INSTANT = """name: instant
+places:
+  - {name: a, marking: 1}
+  - {name: b}
+transitions:
+  - {name: NOW, kind: timed, delay: T#0s, pre: {a: 1}, post: {b: 1}}
+  - {name: BACK, kind: uncontrollable, event: DONE, pre: {b: 1}, post: {a: 1}}
+"""
+
+
+def test_a_zero_delay_is_said_up_front_by_generate_iec_and_verify_native(toolchain, tmp_path, capsys):
+    """matiec's TON fires a 0 ms timed transition a scan late (test_a_zero_delay_fires_a_scan_late_natively):
+    generate --target iec and the native executor name the transition before anything runs."""
+    path = tmp_path / "instant.yaml"
+    path.write_text(INSTANT)
+    assert main(["generate", str(path), "--target", "iec", "-o", str(tmp_path / "out")]) == 0
+    err = capsys.readouterr().err
+    assert "warning: timed transition NOW has a 0 ms delay: matiec's TON" in err
+    main(["verify", str(path), "--executor", "native", "--runs", "1", *native_options(toolchain)])
+    assert "warning: timed transition NOW has a 0 ms delay" in capsys.readouterr().err
+    assert main(["generate", str(path), "--target", "st", "-o", str(tmp_path / "st")]) == 0
+    assert "0 ms delay" not in capsys.readouterr().err  # the embedded runtime's TON is not matiec's

@@ -229,12 +229,32 @@ def test_the_silo_coordination_with_ed2_stand_ins_runs_natively(toolchain, route
 
 @pytest.mark.xfail(strict=True, raises=Exception,
                    reason="matiec 6bb2c33's iec2c crashes on REF() of an FB instance (the portable targets' "
-                          "pointer bindings), and a pin bound to SILO and SILO_WITH_MIXER_AND_HEATER needs EXTENDS")
+                          "pointer bindings) and on an FB instance passed as VAR_IN_OUT (the in_out bindings, see "
+                          "below), and a pin bound to SILO and SILO_WITH_MIXER_AND_HEATER needs EXTENDS")
 def test_the_silo_net_with_its_bindings_compiles_natively(toolchain):
     from pathlib import Path
 
     net = supervised(load_net(str(Path(__file__).resolve().parents[2] / "examples" / "silos" / "net.yaml")))
     engines([net], "iec", toolchain)
+
+
+@pytest.mark.xfail(strict=True, raises=Exception, reason=(
+    "matiec 6bb2c33's iec2c crashes (SIGSEGV in stage 4: generate_c_st_c::print_setter -> print_check_function "
+    "-> print_getter -> first_nonfb_vardecltype(NULL)) on any call that passes an FB instance to a VAR_IN_OUT of "
+    "an FB type, as `FIL1(REQ_FILL := R, SILO := S1);` does; a two-FB program reproduces it"))
+def test_the_in_out_bindings_of_the_silo_net_compile_natively(toolchain, tmp_path, monkeypatch):
+    """The silo net with one silo type, its bindings as VAR_IN_OUT (a target with bindings in_out),
+    compiled by matiec and run as the reference engine."""
+    from codegen.test_codegen_in_out_bindings import IN_OUT, IecInOut, one_silo_type
+    from pn2plc.codegen.targets import base
+
+    monkeypatch.setitem(base._REGISTRY, IN_OUT, IecInOut)
+    net = one_silo_type(tmp_path, "TANK")
+    project = generate(net, target=IN_OUT, style="flat")
+    project.mapping["target"] = "iec"  # one .st file as the iec target writes it, with in_out bindings
+    engine = NativeEngine(net, Options(target="iec", style="flat"), toolchain, project=project, opt=OPT, strict=True)
+    assert check(net, engine, runs=3)
+    engine.close()
 
 
 @pytest.mark.parametrize("route", ["iec", "plcopen"])

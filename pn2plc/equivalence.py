@@ -71,11 +71,17 @@ class EmittedEngine:
                 path = self._folder / name
                 path.write_bytes(data)
                 paths.append(path)
-            self.runtime = Runtime(load_project(paths), program=mapping["program"], dt_ms=options.dt_ms)
+            # "entry" (targets whose program is an FB, s7): the block the PLC runs, and the instance
+            # through which it calls the FB, where the paths of mapping.json are
+            entry = mapping.get("entry")
+            program = entry["program"] if entry else mapping["program"]
+            self.runtime = Runtime(load_project(paths), program=program, dt_ms=options.dt_ms)
         finally:
             shutil.rmtree(self._folder, ignore_errors=True)
         _check_mapping_fits(net, mapping, artefact)
         paths = program_paths(net, mapping)
+        if entry:
+            paths = paths.within(entry["instance"])
         self._inputs, self._fb_signals, self._computed = paths.inputs, paths.fb_signals, paths.computed
         self._read = self.runtime.reader(paths.outputs)
         self._split = paths.split
@@ -135,6 +141,16 @@ class ProgramPaths:
     computed: dict  # those of them that standard FBs compute (a TON's Q) -> their output
     outputs: list  # markings, requests, FAULT flags, the fault count: a scan's record
     split: tuple  # where the markings, requests and faults of ``outputs`` end
+
+    def within(self, instance: str) -> "ProgramPaths":
+        """The same paths reached through ``instance`` (a global instance of the program's FB)."""
+        def inside(path):
+            return f"{instance}.{path}"
+
+        return ProgramPaths({k: inside(v) for k, v in self.inputs.items()},
+                            {k: inside(v) for k, v in self.fb_signals.items()},
+                            {k: inside(v) for k, v in self.computed.items()},
+                            [inside(v) for v in self.outputs], self.split)
 
 
 def program_paths(net, mapping: dict) -> ProgramPaths:

@@ -1,0 +1,213 @@
+"""``--target s7``: Siemens S7-1200/1500 SCL external sources, as TIA Portal imports them.
+
+The user adds the files under "External source files > Add new external file" and runs
+"Generate blocks from source" (the README says how). Written, in this order of import:
+
+1. one ``.udt`` per STRUCT data type (a PLC data type);
+2. ``<PROGRAM>.scl``: the coordination logic as ``FUNCTION_BLOCK "<PROGRAM>"`` with
+   ``{ S7_Optimized_Access := 'TRUE' }``, ``VERSION : 0.1``, its VAR_INPUT / VAR_OUTPUT /
+   VAR / VAR_TEMP declarations, BEGIN, the body with every local written ``#NAME``, and the
+   IEC timers as multi-instances (``TON_TIME``, ``TOF_TIME``, ``TP_TIME``; ``CTU_INT`` ...);
+3. ``<PROGRAM>_DB.db``: its instance DB;
+4. ``<PROGRAM>_CYCLE.scl``: a cyclic interrupt OB that calls the instance once per cycle.
+   A cyclic interrupt rather than OB1 because the scan contract counts scans of a fixed
+   period (``--dt``): a TON's delay is met in the scan the reference engine expects only if
+   every cycle lasts the same, which OB1's free cycle does not promise. TIA Portal keeps an
+   OB's cyclic time in its properties, not in the source: the OB's header comment gives it.
+
+Flat style only (SCL has no methods, interfaces or EXTENDS), and no pointers: an instance
+bound to another (``FIL1: {silo: S1}``) gets the bound instance as a VAR_IN_OUT at each call
+(``bindings = "in_out"``), as an S7 programmer passes a multi-instance to the FB that works
+on it. The service FB types are external: the program's header lists them; TIA Portal's
+"Generate blocks from source" needs them in the project first.
+"""
+
+from __future__ import annotations
+
+from pn2plc.codegen.targets.base import Target, register
+from pn2plc.codegen.printer import StPrinter
+from pn2plc.errors import Pn2plcError
+
+# TIA Portal's instruction types for the IEC standard FBs (multi-instances of them).
+STANDARD_FB_TYPES = {"TON": "TON_TIME", "TOF": "TOF_TIME", "TP": "TP_TIME", "CTU": "CTU_INT", "CTD": "CTD_INT",
+                     "CTUD": "CTUD_INT", "R_TRIG": "R_TRIG", "F_TRIG": "F_TRIG", "RS": "RS", "SR": "SR"}
+ELEMENTARY = frozenset("BOOL BYTE WORD DWORD LWORD SINT INT DINT LINT USINT UINT UDINT ULINT REAL LREAL TIME LTIME "
+                       "DATE TIME_OF_DAY TOD DATE_AND_TIME DT LDT DTL STRING WSTRING CHAR WCHAR".split())
+# SCL's block syntax words that IEC 61131-3 does not reserve (TIA Portal's external sources use
+# them as keywords): no generated name may take one.
+SCL_WORDS = ("BEGIN", "REGION", "END_REGION", "ORGANIZATION_BLOCK", "END_ORGANIZATION_BLOCK", "DATA_BLOCK",
+             "END_DATA_BLOCK", "GOTO", "TITLE", "VERSION", "AUTHOR", "FAMILY", "KNOW_HOW_PROTECT", "VOID",
+             "NAME", "VARIANT", "DB_ANY")
+
+
+def local_references(text: str) -> str:
+    """``text`` (ST) with ``#`` before every name of a local: every identifier that is not a
+    member (after ``.``) and not a called function (before ``(``). Found with the runtime's
+    lexer, so strings, comments and typed literals (``T#1s``, ``E#X``) are left as they are."""
+    from pn2plc.st.lexer import tokenize
+
+    tokens = tokenize(text)
+    starts = [0]
+    for k, ch in enumerate(text):
+        if ch == "\n":
+            starts.append(k + 1)
+    cuts = []
+    for k, t in enumerate(tokens):
+        if t.kind != "IDENT":
+            continue
+        before = tokens[k - 1] if k else None
+        after = tokens[k + 1]
+        if before is not None and before.kind == "OP" and before.value == ".":
+            continue
+        if after.kind == "OP" and after.value == "(":
+            continue
+        cuts.append(starts[t.line - 1] + t.col - 1)
+    if not cuts:
+        return text
+    parts, last = [], 0
+    for cut in cuts:
+        parts += [text[last:cut], "#"]
+        last = cut
+    parts.append(text[last:])
+    return "".join(parts)
+
+
+def type_text(view_type) -> str:
+    """A declaration's type in SCL: elementary types as they are, the IEC standard FBs as TIA
+    Portal's instruction types, every other named type (FB, UDT) quoted."""
+    kind = type(view_type).__name__
+    if kind == "Array":
+        dims = ", ".join(f"{lo}..{hi}" for lo, hi in view_type.ranges)
+        return f"ARRAY[{dims}] OF {type_text(view_type.base)}"
+    if kind == "Pointer":
+        raise Pn2plcError("the s7 target has no pointers (its bindings are VAR_IN_OUT)")
+    name = view_type.name
+    if name.upper() in ELEMENTARY:
+        return name
+    return STANDARD_FB_TYPES.get(name.upper()) or f'"{name}"'
+
+
+class SclPrinter(StPrinter):
+    """SCL statements: every local ``#``-prefixed, in targets, values, conditions, calls and loops."""
+
+    def assign(self, node):
+        from pn2plc.codegen.statements import Assign
+
+        return super().assign(Assign(local_references(node.target), local_references(node.value), node.comment))
+
+    def if_(self, node):
+        from pn2plc.codegen.statements import If
+
+        branches = tuple((local_references(c), body) for c, body in node.branches)
+        return super().if_(If(branches, node.orelse))
+
+    def for_(self, node):
+        from pn2plc.codegen.statements import For
+
+        return super().for_(For(local_references(node.var), local_references(str(node.start)),
+                                local_references(str(node.stop)), node.body))
+
+    def call(self, node):
+        from pn2plc.codegen.statements import Call
+
+        return super().call(Call(local_references(node.callee),
+                                 tuple((pin, local_references(str(value))) for pin, value in node.args)))
+
+    def case(self, node):
+        from pn2plc.codegen.statements import Case
+
+        return super().case(Case(local_references(node.selector), node.cases))
+
+
+@register
+class S7(Target):
+    name = "s7"
+    help = "Siemens S7-1200/1500 SCL external sources for TIA Portal (flat style only; service FBs external)"
+    oop = False
+    bindings = "in_out"
+    vendor_pins = False  # TIA Portal's CTU/CTD take R/LD/PV/CV, the standard's pins
+    service_form = None
+    container = "st-files"
+    # TIA Portal: block names at most 125 characters with their namespace (SIMATIC AX "AX2TIA" manual,
+    # "Maximum name length for namespace and blocks"), tag names 128: the smaller one.
+    identifier_limit = 125
+    reserved = SCL_WORDS
+
+    @classmethod
+    def printer(cls):
+        return SclPrinter
+
+    @classmethod
+    def names(cls, plan) -> dict:
+        """The blocks the target adds around the coordination FB."""
+        return {"fb": plan.program, "db": f"{plan.program}_DB", "ob": f"{plan.program}_CYCLE"}
+
+    @classmethod
+    def check_plan(cls, plan) -> None:
+        names = cls.names(plan)
+        taken = {inst.type.upper() for inst in plan.instances}
+        for role in ("db", "ob"):
+            if names[role].upper() in taken:
+                raise Pn2plcError(f"the s7 target names its {'instance DB' if role == 'db' else 'cyclic OB'} "
+                                  f"{names[role]}, which is an FB type of the net: rename the FB type")
+
+    @classmethod
+    def mapping_extra(cls, plan, options) -> dict:
+        from pn2plc.model import format_duration
+
+        names = cls.names(plan)
+        # The CPU runs the OB, the OB calls the FB through its instance DB: the paths of mapping.json
+        # are the FB's, reached through that DB (what verify and simulate do with the files).
+        return {"entry": {"program": names["ob"], "instance": names["db"], "interval": format_duration(options.dt_ms)}}
+
+    @classmethod
+    def emit(cls, project, plan, options):
+        from pn2plc.codegen.render import render, var_view
+        from pn2plc.model import format_duration
+
+        names = cls.names(plan)
+        header = f"(* {project.header} *)" if project.header else ""
+        pointer = f"(* {project.header.split(chr(10), 1)[0]} The project header is in {names['fb']}.scl. *)" \
+            if project.header else ""
+
+        def declared(variables):
+            out = []
+            for v in variables:
+                view = var_view(v)
+                out.append({**view, "type_text": type_text(v.type),
+                            "initial": None if v.initial is None else local_free(v.initial)})
+            return out
+
+        files = {}
+        for dt in project.data_types:
+            if type(dt).__name__ != "StructType":
+                raise Pn2plcError(f"the s7 target cannot write data type {dt.name}: a PLC data type is a STRUCT")
+            files[f"{dt.name}.udt"] = render("s7/udt.udt.j2", d={"name": dt.name, "members": declared(dt.members)},
+                                             header=pointer)
+        others = [p.name for p in project.pous if p.name != plan.program]
+        if others:
+            raise Pn2plcError(f"the s7 target writes the coordination FB only, not {', '.join(others)}")
+        program = project.pou(plan.program)
+        var_lists = [{"kind": vl.kind, "constant": vl.constant, "variables": declared(vl.variables)}
+                     for vl in program.var_lists]
+        marked = render("s7/fb.scl.j2", name=names["fb"], var_lists=var_lists, body="\0", header=header)
+        first_line = marked[:marked.index("\0")].count("\n") + 1
+        fb_file = f"{names['fb']}.scl"
+        files[fb_file] = render("s7/fb.scl.j2", name=names["fb"], var_lists=var_lists, body=program.body.text,
+                                header=header) + "\n"
+        files[f"{names['db']}.db"] = render("s7/instance_db.db.j2", name=names["db"], fb=names["fb"],
+                                            header=pointer) + "\n"
+        interval = format_duration(options.dt_ms)
+        ob_header = (f"(* Cyclic interrupt OB: set its cyclic time to {interval} (Properties > Cyclic interrupt), "
+                     f"the period the program was generated and verified for. It calls {names['db']} once per "
+                     f"cycle; write the inputs of {names['fb']} into {names['db']} or pass them in the call. *)")
+        files[f"{names['ob']}.scl"] = render("s7/cyclic_ob.scl.j2", name=names["ob"], db=names["db"],
+                                             header=ob_header) + "\n"
+        return {name: text.encode("utf-8") for name, text in files.items()}, fb_file, first_line
+
+
+def local_free(initial: str) -> str:
+    """A declaration's start value: SCL writes no ``#`` there (start values are constants)."""
+    if "ADR(" in initial.upper() or "REF(" in initial.upper():
+        raise Pn2plcError(f"the s7 target has no pointers: start value {initial}")
+    return initial

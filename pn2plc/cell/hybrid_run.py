@@ -50,10 +50,13 @@ def deceleration_point(pos_des: float, x2: float, vmax: float, *, x1: float, a: 
     v_p^2 = a (pos_des - x1) + x2^2 / 2 (the distances (v_p^2 - x2^2) / 2a and
     v_p^2 / 2a add up to pos_des - x1), capped at vmax, where it cruises;
     the braking point is pos_des - v_p^2 / (2 a). The arm is taken to cruise
-    at vmax (the example's vDes = vmax).
+    at vmax (the example's vDes = vmax). A destination behind the arm (moving
+    at x2 <= 0) is the mirror image: the point is pos_des + v_p^2 / (2 a).
     """
     if a <= 0:
         raise ValueError(f"f(posDes, x2, vmax): the deceleration a must be positive, not {a}")
+    if pos_des < x1 and x2 <= 0:
+        return -deceleration_point(-pos_des, -x2, vmax, x1=-x1, a=a)
     peak = min(vmax, math.sqrt(max(0.0, a * (pos_des - x1) + x2 * x2 / 2)))
     return pos_des - peak * peak / (2 * a)
 
@@ -88,13 +91,13 @@ class HybridResource:
     def __init__(self, resource: Resource, instance: str, parameters: dict, definitions: dict | None = None,
                  source: str | None = None):
         """``source`` is the cell file, named with the resource's line in the errors about its description."""
-        if resource.kind != HYBRID or resource.continuous is None:
+        if not self.discrete_allowed and (resource.kind != HYBRID or resource.continuous is None):
             raise Pn2plcError(f"resource '{resource.name}' is not hybrid: it has no continuous state to run")
         self.resource = resource
         self.instance = instance
         self.source = source
         self.parameters = {k: float(v) for k, v in parameters.items()}
-        self.variables = resource.continuous.variables
+        self.variables = resource.continuous.variables if resource.continuous else ()
         self.definitions = dict(resource.conditions)
         self.definitions.update(definitions or {})
         self.comparisons = {}
@@ -103,14 +106,20 @@ class HybridResource:
             if comparison is not None:
                 self.comparisons[name] = comparison
         for row in resource.rows:
-            for alternative in row.alternatives:
-                for block, _ in alternative.tests:
-                    if block != resource.name:
-                        raise self._fail(f"row {row.index + 1} of '{resource.name}' tests '{block}': a resource run "
-                                          f"alone cannot decide states of other blocks")
-                if row.delay_ms:
-                    raise self._fail(f"row {row.index + 1} of '{resource.name}' has a duration; timed rows are not "
-                                      f"simulated by the resource run")
+            self._check_row(row)
+
+    discrete_allowed = False  # a resource run alone moves a hybrid resource; the cell plant runs every kind
+
+    def _check_row(self, row) -> None:
+        """Refuse what a resource run alone cannot decide: other blocks' states, timed rows."""
+        for alternative in row.alternatives:
+            for block, _ in alternative.tests:
+                if block != self.resource.name:
+                    raise self._fail(f"row {row.index + 1} of '{self.resource.name}' tests '{block}': a resource "
+                                      f"run alone cannot decide states of other blocks")
+        if row.delay_ms:
+            raise self._fail(f"row {row.index + 1} of '{self.resource.name}' has a duration; timed rows are not "
+                              f"simulated by the resource run")
 
     def _fail(self, message: str) -> Pn2plcError:
         line, column = (tuple(self.resource.where) + (None, None))[:2]
@@ -183,6 +192,8 @@ class HybridResource:
 
     # ------------------------------------------------------------------ modes
     def mode_of(self, states) -> LinearMode | None:
+        if self.resource.continuous is None:
+            return None
         modes = [m for m in self.resource.continuous.modes if set(m.states) & set(states)]
         if len(modes) > 1:
             raise self._fail(f"'{self.resource.name}' is in modes {', '.join(m.name for m in modes)} at once")
@@ -288,13 +299,17 @@ class HybridResource:
             for action in self.resource.actions:
                 if action.source == row.source and action.target == row.target:
                     self.run_action(action.actions, x, data)
-            states[part] = row.target
+            self._enter(states, part, row)
         return [row.index + 1 for _, row in chosen]
+
+    def _enter(self, states: list, part: int, row) -> None:
+        """The part takes the row's next state (the cell plant times a row's duration first)."""
+        states[part] = row.target
 
     def _enabled(self, alternative, event, states, x, data) -> bool:
         if event not in alternative.events:
             return False
-        if any(state not in states for _, state in alternative.tests):
+        if not all(self._test_holds(block, state, states) for block, state in alternative.tests):
             return False
         own = self.comparisons.get(event)
         for text in alternative.comparisons:
@@ -303,6 +318,10 @@ class HybridResource:
             if not self._compare(text, x, data):
                 return False
         return True
+
+    def _test_holds(self, block: str, state: str, states) -> bool:
+        """The state test ``block.state`` (only this resource's own states, checked by the constructor)."""
+        return state in states
 
     def _compare(self, text: str, x, data) -> bool:
         left, op, right = (self._operand(p) for p in text.split(" "))

@@ -5,7 +5,13 @@ references (``REF``, ``REF_TO``) that the program assigns every scan (matiec has
 no reference initialisers), one TON per timed transition (no arrays of FB
 instances), standard FB pins spelled the standard's way. ``instances`` holds one
 configuration (a resource, a task of interval ``--dt``, the program instance), so
-that Beremiz's generator emits a complete program from the XML alone."""
+that Beremiz's generator emits a complete program from the XML alone.
+
+Bindings stay references (``bindings = "pointer"``), not VAR_IN_OUT: matiec's
+iec2c (6bb2c33) crashes on an FB instance passed as VAR_IN_OUT as it does on
+``REF()``, so the in_out form would not compile on Beremiz's route either, and a
+VAR_IN_OUT has one type, while a ``REF_TO SILO`` pin takes the silo net's
+SILO and SILO_WITH_MIXER_AND_HEATER alike where the importer has EXTENDS."""
 
 from __future__ import annotations
 

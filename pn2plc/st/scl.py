@@ -13,13 +13,14 @@ it is read here:
   ``AUTHOR : x``, ``FAMILY : x``, ``NAME : x``, ``VERSION : 0.1``, ``KNOW_HOW_PROTECT``
   and attributes ``{ S7_Optimized_Access := 'TRUE' }`` (attributes are pragmas, which the
   lexer skips, also after a variable's name);
-- ``"name"`` is a quoted name (a block, a type, a tag or a variable), never a string;
+- ``"name"`` is a quoted name (a block, a type, a tag or a variable), never a string; one
+  that is no identifier (``"Motor 1"``) is read as ``MOTOR__201`` (see :func:`_quoted_name`);
   ``#name`` is a local of the block;
 - ``REGION text ... END_REGION`` groups statements (the text runs to the end of the line);
 - ``x += 1;`` (also ``-=``, ``*=``, ``/=``), ``GOTO label;``;
 - Siemens' literal prefixes ``B#16#``, ``W#16#``, ``DW#16#``, ``LW#16#``, ``L#`` and the
   instruction types ``TON_TIME``/``TOF_TIME``/``TP_TIME`` (and their LTIME forms), which
-  are the IEC timers.
+  are the IEC timers, and ``CTU_INT``/``CTD_INT``/``CTUD_INT``, the IEC counters.
 
 Block properties and REGION lines are blanked (same length, same lines) before the
 standard lexer runs, so every token keeps its line and column in the file. What SCL has
@@ -50,7 +51,9 @@ _WORD = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _LITERAL_TYPES = {"B": "BYTE", "W": "WORD", "DW": "DWORD", "LW": "LWORD", "L": "DINT"}
 # TIA Portal's instruction types that are the IEC standard FBs of the runtime
 TYPE_ALIASES = {"TON_TIME": "TON", "TOF_TIME": "TOF", "TP_TIME": "TP",
-                "TON_LTIME": "TON", "TOF_LTIME": "TOF", "TP_LTIME": "TP"}
+                "TON_LTIME": "TON", "TOF_LTIME": "TOF", "TP_LTIME": "TP",
+                "CTU_INT": "CTU", "CTD_INT": "CTD", "CTUD_INT": "CTUD"}
+_IDENTIFIER = re.compile(r"[A-Z_][A-Z0-9_]*")
 _COMPOUND = {"+=": "+", "-=": "-", "*=": "*", "/=": "/"}
 
 
@@ -197,10 +200,17 @@ def scl_tokens(text: str, file: str) -> list:
 
 
 def _quoted_name(token: Token, file: str) -> str:
+    """A quoted name as the runtime's name: upper-cased, and where it is no identifier (TIA Portal
+    allows ``"Motor 1"``) each other character written ``__XX`` (its code in hex), which no
+    identifier of the source can spell (IEC identifiers have no double underscore)."""
     name = token.value.value
     if not name:
         raise StError("empty quoted name", file=file, line=token.line, column=token.col)
-    return name.upper()
+    name = name.upper()
+    if _IDENTIFIER.fullmatch(name):
+        return name
+    return ("__" if name[0].isdigit() else "") + "".join(
+        c if c.isalnum() and c.isascii() or c == "_" else f"__{ord(c):02X}" for c in name)
 
 
 # ----------------------------------------------------------------------------- parsing

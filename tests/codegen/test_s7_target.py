@@ -1,0 +1,238 @@
+"""--target s7: SCL external sources as TIA Portal imports them.
+
+The structure is read back by a reader of this test's own (not pn2plc's SCL front end):
+the block layout TIA Portal's "Generate blocks from source" expects, every local of the FB
+written ``#NAME`` in the body, the IEC timers as TIA Portal's multi-instance types. The
+behaviour is proven by the embedded runtime, which loads the files through its SCL front
+end and runs the OB that calls the FB: trace-identical with the reference engine."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+
+from pn2plc.cli import main
+from pn2plc.cli.common import supervised
+from pn2plc.codegen import generate
+from pn2plc.codegen.targets.s7 import local_references
+from pn2plc.equivalence import Options, verify_exhaustive, verify_random
+from pn2plc.errors import Pn2plcError
+from pn2plc.io import load_net
+from pn2plc.model import PetriNet, Place, Transition
+from tests.codegen.codegen_harness import compare
+from tests.codegen.codegen_nets import hostile_names_net, reference_net
+from tests.strategies import nets_with_traces
+
+ROOT = Path(__file__).resolve().parents[2]
+SILOS = ROOT / "examples" / "silos" / "net.yaml"
+
+
+def silos_of_one_type(tmp_path):
+    """The supervised silo net with every silo a SILO_WITH_MIXER_AND_HEATER: without EXTENDS, the
+    VAR_IN_OUT of an FB type has one type, so FIL1 (on the plain SILO S1) and FIL2 (on S2) cannot
+    share FILLING (the planning refuses it, see test_silo_example_is_refused_with_the_reason). The
+    service types are renamed, as the shipped library's FILLING works on SILO."""
+    text = SILOS.read_text().replace("{type: SILO}", "{type: SILO_WITH_MIXER_AND_HEATER}")
+    for old, new in {"FILLING": "FILL_SVC", "EMPTYING": "EMPTY_SVC", "HEATING": "HEAT_SVC",
+                     "MIXING": "MIX_SVC"}.items():
+        text = text.replace(f"type: {old},", f"type: {new},")
+    path = tmp_path / "net.yaml"
+    path.write_text(text)
+    return supervised(load_net(str(path)))
+
+
+def timed_net() -> PetriNet:
+    """A delay (a TON multi-instance), a signal, a guard and a switch-free loop."""
+    places = [Place("idle", 1), Place("busy"), Place("done")]
+    transitions = [Transition("start", pre={"idle": 1}, post={"busy": 1}, guard="GO"),
+                   Transition("work", kind="timed", delay_ms=40, pre={"busy": 1}, post={"done": 1}),
+                   Transition("back", kind="uncontrollable", signal="ACK", pre={"done": 1}, post={"idle": 1})]
+    return PetriNet("timed", places, transitions)
+
+
+# --- a reader of SCL external sources, this test's own -----------------------------------------
+
+TOKEN = re.compile(r"""(?P<string>'(?:\$.|[^'$])*')|(?P<comment>\(\*.*?\*\)|//[^\n]*)|(?P<quoted>"[^"]*")"""
+                   r"""|(?P<typed>[A-Za-z_]\w*\#[\w.:#+-]+)|(?P<hash>\#)?(?P<name>[A-Za-z_]\w*)|(?P<op>\S)""", re.S)
+BLOCK = re.compile(r'^(FUNCTION_BLOCK|DATA_BLOCK|ORGANIZATION_BLOCK|TYPE) "(\w+)"\n(.*?)^END_\1$', re.M | re.S)
+SECTION = re.compile(r"^   (VAR_INPUT|VAR_OUTPUT|VAR_IN_OUT|VAR_TEMP|VAR)( CONSTANT)?\n(.*?)^   END_VAR$", re.M | re.S)
+DECLARATION = re.compile(r"^      (\w+) : ([^;:=]+?)(?: := [^;]+)?;", re.M)
+
+
+def read_blocks(text: str) -> dict:
+    return {name: (kind, body) for kind, name, body in BLOCK.findall(text)}
+
+
+def fb_layout(body: str) -> dict:
+    head, sep, statements = body.partition("\nBEGIN\n")
+    assert sep, "no BEGIN line between the declarations and the statements"
+    lines = head.split("\n")
+    assert lines[:2] == ["{ S7_Optimized_Access := 'TRUE' }", "VERSION : 0.1"], lines[:2]
+    sections = [(kind, dict(DECLARATION.findall(decls))) for kind, _c, decls in SECTION.findall(head)]
+    return {"sections": sections, "statements": statements}
+
+
+def bare_locals(statements: str, local_names: set) -> list:
+    """Names of locals written without ``#`` in the statements (not after '.', not a function)."""
+    found, previous = [], None
+    for m in TOKEN.finditer(statements):
+        kind = m.lastgroup
+        if kind in ("string", "comment"):
+            continue
+        if kind == "name" and m.group("hash") is None and m.group("name").upper() in local_names \
+                and previous != ".":
+            found.append(m.group("name"))
+        previous = m.group("op") if kind == "op" else kind
+    return found
+
+
+def s7_files(net):
+    project = generate(net, target="s7", style="flat")
+    return project, {name: data.decode("utf-8") for name, data in project.files.items()}
+
+
+def test_the_reader_can_fail():
+    layout = fb_layout("{ S7_Optimized_Access := 'TRUE' }\nVERSION : 0.1\n   VAR\n      A : BOOL;\n   END_VAR\n"
+                       "\nBEGIN\nA := 'A' = (* A *) #B.A;\n")
+    assert layout["sections"] == [("VAR", {"A": "BOOL"})]
+    assert bare_locals(layout["statements"], {"A", "B"}) == ["A"]
+    with pytest.raises(AssertionError):
+        fb_layout("VERSION : 0.1\n   VAR\n   END_VAR\n#A := 1;\n")
+
+
+@pytest.mark.parametrize("make", [reference_net, hostile_names_net, timed_net])
+def test_blocks_are_laid_out_as_tia_portal_imports_them(make):
+    net = supervised(make()) if make is reference_net else make()
+    project, files = s7_files(net)
+    program = project.mapping["program"]
+    fb, db, ob = f"{program}.scl", f"{program}_DB.db", f"{program}_CYCLE.scl"
+    assert {fb, db, ob} <= set(files) and all(n.endswith((".scl", ".db", ".udt")) for n in files)
+    blocks = read_blocks(files[fb])
+    assert list(blocks) == [program] and blocks[program][0] == "FUNCTION_BLOCK"
+    layout = fb_layout(blocks[program][1])
+    kinds = [kind for kind, _ in layout["sections"]]
+    assert kinds == sorted(kinds, key=["VAR_INPUT", "VAR_OUTPUT", "VAR_IN_OUT", "VAR", "VAR_TEMP"].index)
+    local_names = {name.upper() for _, decls in layout["sections"] for name in decls}
+    assert bare_locals(layout["statements"], local_names) == []
+    assert "#" in layout["statements"]
+    types = {t for _, decls in layout["sections"] for t in decls.values()}
+    assert not types & {"TON", "TOF", "TP", "CTU", "CTD"}  # TIA Portal's names of the IEC timers
+    db_blocks = read_blocks(files[db])
+    assert db_blocks[f"{program}_DB"][0] == "DATA_BLOCK"
+    assert f'\nNON_RETAIN\n"{program}"\n\nBEGIN\n' in db_blocks[f"{program}_DB"][1]
+    ob_kind, ob_body = read_blocks(files[ob])[f"{program}_CYCLE"]
+    assert ob_kind == "ORGANIZATION_BLOCK" and f'\n   "{program}_DB"();\n' in ob_body
+    assert "set its cyclic time to T#10ms" in files[ob]
+    assert project.mapping["entry"] == {"program": f"{program}_CYCLE", "instance": f"{program}_DB",
+                                        "interval": "T#10ms"}
+
+
+def test_timers_are_tia_multi_instances():
+    _project, files = s7_files(timed_net())
+    decls = {name: t for _, d in fb_layout(read_blocks(files["TIMED_COORDINATION.scl"])
+                                          ["TIMED_COORDINATION"][1])["sections"] for name, t in d.items()}
+    assert "TON_TIME" in " ".join(decls.values())
+
+
+def test_body_first_line_is_the_first_statement():
+    project, files = s7_files(timed_net())
+    lines = files[project.mapping["file"]].split("\n")
+    first = project.mapping["body_first_line"]
+    assert lines[first - 2] == "BEGIN" and lines[first - 1].strip()
+
+
+def test_output_is_deterministic():
+    first = generate(reference_net(), target="s7", style="flat")
+    second = generate(reference_net(), target="s7", style="flat")
+    assert first.files == second.files
+
+
+def test_in_out_bindings_are_passed_at_every_call(tmp_path):
+    project, files = s7_files(silos_of_one_type(tmp_path))
+    layout = fb_layout(read_blocks(files["SILOS_COORDINATION.scl"])["SILOS_COORDINATION"][1])
+    calls = re.findall(r"^\s*#(FIL\d|EMP\d|HEA\d|MIX\d)\((.*)\);$", layout["statements"], re.M)
+    assert {callee for callee, _ in calls} == {f"{k}{n}" for k in ("FIL", "EMP") for n in "1234"} | {
+        "HEA2", "HEA4", "MIX3", "MIX4"}
+    for callee, args in calls:
+        assert re.search(rf"\bSILO := #S{callee[-1]}\b", args), (callee, args)
+    assert "ADR(" not in files["SILOS_COORDINATION.scl"] and "POINTER" not in files["SILOS_COORDINATION.scl"]
+
+
+def test_silo_example_is_refused_with_the_reason():
+    with pytest.raises(Pn2plcError, match="has no EXTENDS"):
+        generate(supervised(load_net(str(SILOS))), target="s7", style="flat")
+
+
+def test_oop_style_is_refused():
+    with pytest.raises(Pn2plcError, match="no OOP"):
+        generate(reference_net(), target="s7", style="oop")
+
+
+def test_a_block_name_taken_by_an_fb_type_is_refused():
+    net = PetriNet("n", [Place("a", 1), Place("b")],
+                   [Transition("t", pre={"a": 1}, post={"b": 1}, request="X.GO")],
+                   instances={"X": {"type": "N_COORDINATION_DB"}})
+    with pytest.raises(Pn2plcError, match="N_COORDINATION_DB, which is an FB type"):
+        generate(net, target="s7", style="flat")
+
+
+# --- the # rewriting ----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("text, want", [
+    ("A AND NOT B.Q", "#A AND NOT #B.Q"),
+    ("M[K + 1] > 0", "#M[#K + 1] > 0"),
+    ("BOOL_TO_INT(X) + T#5s", "BOOL_TO_INT(#X) + T#5s"),
+    ("S = 'A B' (* C *)", "#S = 'A B' (* C *)"),
+    ("E_STATE#IDLE = ST", "E_STATE#IDLE = #ST"),
+    ("TRUE", "TRUE"),
+])
+def test_locals_are_prefixed_by_tokens(text, want):
+    assert local_references(text) == want
+
+
+# --- behaviour: the runtime runs the SCL files through the OB and the instance DB ---------------
+
+@pytest.mark.parametrize("make", [reference_net, hostile_names_net, timed_net])
+def test_fixed_nets_verify_trace_identical(make):
+    net = supervised(make()) if make is reference_net else make()
+    result = verify_random(net, Options(target="s7", style="flat"), runs=5, scans=120, seed=3)
+    assert result.passed, result.describe(net)
+
+
+def test_silo_net_with_in_out_bindings_verifies(tmp_path):
+    net = silos_of_one_type(tmp_path)
+    result = verify_random(net, Options(target="s7", style="flat"), runs=4, scans=200, seed=1)
+    assert result.passed, result.describe(net)
+    assert not result.never_fired(net)
+
+
+def test_exhaustive_on_a_small_net():
+    result = verify_exhaustive(timed_net(), Options(target="s7", style="flat"), max_states=2000)
+    assert result.passed and result.complete, result.describe(timed_net())
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(nets_with_traces(instances=True, max_places=5, max_transitions=5))
+def test_random_nets_run_trace_identical(case):
+    net, rows = case
+    assert compare(net, generate(net, target="s7", style="flat"), rows) is None
+
+
+def test_verify_command_line(tmp_path, capsys):
+    net = tmp_path / "net.yaml"
+    net.write_text(SILOS.read_text())
+    assert main(["verify", str(net), "--target", "s7", "--runs", "1", "--scans", "20"]) == 2
+    assert "has no EXTENDS" in capsys.readouterr().err
+    out = tmp_path / "out"
+    one = silos_of_one_type(tmp_path)  # writes tmp_path/net.yaml again, of one silo type
+    assert one is not None
+    assert main(["generate", str(tmp_path / "net.yaml"), "--target", "s7", "-o", str(out)]) == 0
+    mapping = json.loads((out / "mapping.json").read_text())
+    assert mapping["entry"]["instance"] == "SILOS_COORDINATION_DB"
+    assert sorted(p.name for p in out.iterdir()) == sorted(mapping["files"] + ["mapping.json", "silos.report.txt"])
+    assert main(["verify", str(tmp_path / "net.yaml"), "--target", "s7", "--artefact", str(out), "--runs", "2",
+                 "--scans", "60"]) == 0

@@ -52,11 +52,13 @@ def register(sub) -> None:
     loop = parser.add_argument_group(
         "closed loop", "with --plant, --engine st runs the emitted project (its service FBs included) against a "
                        "simulated plant and reports cycles, physical rule violations, FAULTs and deadlock")
-    loop.add_argument("--plant", metavar="PLANT.py", help="plant model (a module defining create_plant())")
+    loop.add_argument("--plant", metavar="PLANT.py", help="plant model (a module defining create_plant()), or "
+                                                           "the cell.yaml the net was built from: its resources")
     loop.add_argument("--seconds", type=float, default=None, metavar="S", help="simulated time (default 600)")
     loop.add_argument("--plot", metavar="TIMELINE.svg", help="write the timeline picture (services, levels)")
     loop.add_argument("--scenario", metavar="NAME",
-                      help="a fault scenario: stuck_full, power_toggle, spurious_completion, suspend_reset")
+                      help="a fault scenario: stuck_full, power_toggle, spurious_completion, suspend_reset; "
+                           "with a cell.yaml plant, a scenario file (parameters, request data, durations)")
     loop.add_argument("--json", action="store_true", help="print the run summary as JSON")
     parser.set_defaults(run=run)
 

@@ -298,13 +298,19 @@ def simulate_file(net_path, plant_file, *, seconds: float = DEFAULT_SECONDS, tar
     """What ``pn2plc simulate --engine st --plant ...`` does: run, write the picture, return the summary.
 
     ``scenario`` is a name the plant file's ``scenario(name)`` knows, else one from
-    ``pn2plc.sim.faults.SCENARIOS``. The summary has
+    ``pn2plc.sim.faults.SCENARIOS``. A ``cell.yaml`` plant runs the cell's resources
+    (:mod:`pn2plc.sim.cell_plant`); its ``scenario`` is a scenario file. The summary has
     ``cycles, violations, faults, deadlock, seconds, scans`` (plus ``stalled``,
     ``target``, ``style``, with a scenario ``scenario`` and its ``notes``, and
     whatever the plant's ``summary()`` adds, named in its ``plant_keys``).
     """
     from pn2plc.sim.timeline import write_svg
 
+    if Path(plant_file).suffix in (".yaml", ".yml"):  # a cell description: its resources are the plant
+        from pn2plc.sim.cell_plant import simulate_cell_file
+
+        return simulate_cell_file(net_path, plant_file, seconds=seconds, scenario_path=scenario, target=target,
+                                  style=style, dt_ms=dt_ms, plot=plot, stall_seconds=stall_seconds)
     chosen = _scenario(plant_file, scenario, scenario_options) if scenario else None
     net = _net(net_path)
     result = run(net, plant_file=plant_file, target=target, style=style, seconds=seconds, dt_ms=dt_ms,

@@ -44,7 +44,7 @@ from pn2plc.codegen.names import comment_text, file_stem, too_long
 from pn2plc.codegen.oop import ALLOC_FAULT
 from pn2plc.codegen.plan import NetPlan, plan_net
 from pn2plc.codegen.program import build_program
-from pn2plc.errors import Pn2plcError
+from pn2plc.errors import ModelError, Pn2plcError
 from pn2plc.source_date import source_date
 
 STYLES = (targets.OOP, targets.FLAT)
@@ -161,8 +161,13 @@ def build_project(net, options: GenerateOptions) -> tuple[iec.Project, NetPlan, 
         from pn2plc.services import bind_instances, codegen_catalog
 
         catalog = {**codegen_catalog(services), **catalog}
-    plan = plan_net(net, bounds=bounds, library=catalog, target=target)
-    target.check_plan(plan)
+    try:  # what this target cannot write for the net: located in the net file as the loader's checks are
+        plan = plan_net(net, bounds=bounds, library=catalog, target=target)
+        target.check_plan(plan)
+    except ModelError as error:
+        from pn2plc.io.yaml_net import locate_in_net_file
+
+        raise locate_in_net_file(error, getattr(net, "source", None)) from None
     if services is not None:  # a shipped service FB acts on the device FB its pointer names
         bind_instances(services, dict(net.instances), library_types_only=True)
     header = header_text(net, plan, options)

@@ -93,9 +93,26 @@ def net_from_document(doc: Document, *, default_name: str, source: str | None = 
             validate_net(net, supervisor=supervisor)
         return net
     except ModelError as error:  # a rule only the model knows: put it on its element (and value)
-        path = owners.get(error.element)
-        line, column = doc.position(path + error.key) if path is not None else (None, None)
-        raise error.located(file=doc.file, line=line, column=column) from None
+        raise _located(error, doc, owners) from None
+
+
+def _located(error: ModelError, doc: Document, owners: dict) -> ModelError:
+    path = owners.get(error.element)
+    line, column = doc.position(path + error.key) if path is not None else (None, None)
+    return error.located(file=doc.file, line=line, column=column)
+
+
+def locate_in_net_file(error: ModelError, source: str | None) -> ModelError:
+    """Put a ModelError found after loading (a target's own refusal, at generate time) on its element
+    and value in the net file ``source`` (``net.source``), as the loader does for its own checks."""
+    if source is None or error.file is not None:
+        return error
+    if Path(source).suffix.lower() not in (".yaml", ".yml") or not Path(source).is_file():
+        return error.located(file=source)
+    doc = load_yaml_file(source, lenient_under=_FREE_FORM, what="net file")
+    _places, _transitions, owners = _matrix_style(doc) if check_schema(doc) == MATRIX_STYLE else _arc_style(doc)
+    owners.update({f"instance '{name}'": ("instances", name) for name in doc.data.get("instances") or {}})
+    return _located(error, doc, owners)
 
 
 class _Names:

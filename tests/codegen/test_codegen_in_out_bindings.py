@@ -176,3 +176,16 @@ def test_the_in_out_form_runs_in_the_embedded_runtime_as_the_reference(in_out_ta
     assert result.fired == set(range(len(net.transitions)))
     result = verify_exhaustive(net, options, max_cases=4096)
     assert result.passed, result.divergence.describe(net)
+
+
+def test_generate_locates_the_refusal_on_the_binding_and_writes_nothing(in_out_target, tmp_path, capsys):
+    from pn2plc.cli import main
+
+    out = tmp_path / "out"
+    assert main(["generate", str(SILOS), "--target", in_out_target, "-o", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    lines = SILOS.read_text().splitlines()
+    line = next(k for k, text in enumerate(lines, 1) if text.strip().startswith("FIL2:"))
+    column = lines[line - 1].index("silo: S2") + len("silo: ") + 1
+    assert err.startswith(f"pn2plc: {SILOS}:{line}:{column}: instance 'FIL2': 'silo: S2': ")
+    assert len(err.splitlines()) == 1 and not out.exists()

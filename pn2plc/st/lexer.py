@@ -46,7 +46,7 @@ class Literal:
 
 @dataclass(slots=True)
 class Token:
-    kind: str      # IDENT, KW, LIT, OP, ADDR, EOF
+    kind: str      # IDENT, KW, LIT, OP, ADDR, SLICE, EOF
     value: object  # upper-cased name, Literal, or operator text
     line: int
     col: int
@@ -63,6 +63,7 @@ _WS = re.compile(r"[ \t\r\f\v]+")
 # A directly represented variable (IEC 61131-3 2.4.1.1): %IX0.1, %QW4, %MD10, and the
 # incomplete %I* / %Q* of CODESYS and TwinCAT, whose address the I/O mapping assigns.
 _DIRECT_ADDRESS = re.compile(r"%[IQM](?:\*|[XBWDL]?[0-9]+(?:\.[0-9]+)*)", re.IGNORECASE)
+_SLICE = re.compile(r"%[XBWD][0-9]+", re.IGNORECASE)
 _TIME_UNIT = re.compile(r"([0-9][0-9_]*(?:\.[0-9_]+)?)(d|h|ms|m|s|us|ns)", re.IGNORECASE)
 _UNIT_MS = {"d": 86_400_000, "h": 3_600_000, "m": 60_000, "s": 1000, "ms": 1, "us": 0.001, "ns": 0.000001}
 
@@ -280,6 +281,11 @@ def tokenize(text: str, *, file: str | None = None, pou: str | None = None,
             continue
         if ch == "%":
             m = _DIRECT_ADDRESS.match(text, i)
+            s = _SLICE.match(text, i) if m is None and toks and toks[-1].value == "." else None
+            if s is not None:                   # a slice of a bit string after '.': w.%X3, d.%W1 (SCL)
+                toks.append(Token("SLICE", s.group(0)[1:].upper(), tline, tcol))
+                i = s.end()
+                continue
             if m is None:
                 err("a direct address is %I, %Q or %M, a size (X, B, W, D, L) and a number, or %I* / %Q*", i)
             toks.append(Token("ADDR", m.group(0).upper(), tline, tcol))
@@ -316,6 +322,15 @@ def _typed_literal(text, j, prefix, err, start, file, pou, tline, tcol):
         except ValueError:
             err(f"bad date/time-of-day literal '{full}'", start)
         return Literal(value, tname, "date", full), m.end()
+    if prefix in _STRING_PREFIXES and text[j:j + 1] in ("'", '"'):    # STRING#'abc' (ed. 3)
+        close = j + 1
+        while close < len(text) and text[close] != text[j] and text[close] != "\n":
+            close += 2 if text[close] == "$" else 1
+        if close >= len(text) or text[close] != text[j]:
+            err("unterminated string literal", start)
+        value = _unescape(text[j + 1:close], tline, tcol, file, pou)
+        kind = "WSTRING" if prefix in ("WSTRING", "WCHAR") else "STRING"
+        return Literal(value, kind, "string", text[start:close + 1]), close + 1
     # INT#5, INT#16#FF, INT#-5, BOOL#TRUE, REAL#1.5, E_STATE#IDLE
     m = _TYPED_VALUE.match(text, j)
     if not m:
@@ -346,6 +361,7 @@ def _typed_literal(text, j, prefix, err, start, file, pou, tline, tcol):
     return Literal(word, prefix, "enum", full), m.end()
 
 
+_STRING_PREFIXES = frozenset({"STRING", "WSTRING", "CHAR", "WCHAR"})
 _TYPED_VALUE = re.compile(r"(?P<sign>[-+])?(?:(?P<base>[0-9]+)#(?P<digits>[0-9A-Fa-f_]+)"
                           r"|(?P<num>[0-9][0-9_]*(?:\.[0-9_]+)?(?:[eE][+-]?[0-9]+)?)"
                           r"|(?P<word>[A-Za-z_][A-Za-z0-9_]*))")

@@ -187,6 +187,10 @@ def scl_tokens(text: str, file: str) -> list:
         elif t.kind == "LIT" and t.value.type in _LITERAL_TYPES and t.value.kind == "int":
             lit = t.value
             out.append(Token("LIT", Literal(lit.value, _LITERAL_TYPES[lit.type], lit.kind, lit.text), t.line, t.col))
+        elif t.kind == "SLICE":              # w.%X3 is the bit access w.3; a byte/word slice is kept
+            bit = t.value.startswith("X")      # as a member the checker reports
+            out.append(Token("LIT", Literal(int(t.value[1:]), None, "int", t.value), t.line, t.col) if bit
+                       else Token("IDENT", "%" + t.value, t.line, t.col))
         elif t.kind == "KW" and out and out[-1].kind == "OP" and out[-1].value == ".":
             out.append(Token("IDENT", t.value, t.line, t.col))  # a member named like a keyword: #s.Type
         elif t.kind == "OP" and t.value in ("+", "-", "*", "/") and raw[k + 1].kind == "OP" \

@@ -16,22 +16,42 @@ DATA = Path(__file__).resolve().parents[1] / "data" / "scl"
 # What each real export declares, and what the checker says of it (its POUs' status, and the
 # findings that name what the runtime does not execute: library instructions, PLC tags).
 FIXTURES = {
-    "AnalogInput.scl": ({"ANALOGINPUT": "ok"}, {"ANALOGINPUTSETTINGS"}, set(),
-                        ["unknown function 'SCALE_X_REAL'", "unknown function 'NORM_X'"]),
-    "AnalogInputSettings.udt": ({}, {"ANALOGINPUTSETTINGS"}, set(), []),
-    "DamperDigital.scl": ({"DAMPERDIGITAL": "ok"}, set(), set(), ["type 'IEC_TIMER' is not in the project"]),
-    "Simulation_DB.db": ({}, set(), {"SIMULATION_DB"}, []),
-    "nStageHeater.scl": ({"NSTAGEHEATER": "error"}, set(), set(),
-                         ["array bound 'HEATERSTAGES'", "unknown variable 'FIRSTSCAN'"]),
+    "tia-portal-mcp/AnalogInput.scl": ({"ANALOGINPUT": "ok"}, {"ANALOGINPUTSETTINGS"}, set(),
+                                       ["unknown function 'SCALE_X_REAL'", "unknown function 'NORM_X'"]),
+    "tia-portal-mcp/AnalogInputSettings.udt": ({}, {"ANALOGINPUTSETTINGS"}, set(), []),
+    "tia-portal-mcp/DamperDigital.scl": ({"DAMPERDIGITAL": "ok"}, set(), set(),
+                                        ["type 'IEC_TIMER' is not in the project"]),
+    "tia-portal-mcp/Simulation_DB.db": ({}, set(), {"SIMULATION_DB"}, []),
+    "tia-portal-mcp/nStageHeater.scl": ({"NSTAGEHEATER": "error"}, set(), set(),
+                                        ["array bound 'HEATERSTAGES'", "unknown variable 'FIRSTSCAN'"]),
+    "SCL-UnitTesting/Main.scl": ({"MAIN": "ok"}, set(), set(), ["unknown function 'IDB_UNITTEST'"]),
+    "SCL-UnitTesting/FC_Add.scl": ({"FC_ADD": "ok"}, set(), set(), []),
+    "SCL-UnitTesting/UnitTest.scl": ({"UNITTEST": "ok"}, set(), set(), ["type 'UNIT_FC_SUB' is not in the project"]),
+    "SCL-UnitTesting/STR_UnitTest.udt": ({}, {"STR_UNITTEST"}, set(), []),
+    "SCL-UnitTesting/IDB_UnitTest.db": ({}, set(), {None}, ["type 'UNITTEST' is not in the project"]),
+    "SCL-UnitTesting/DB_UnitTest.db": ({}, set(), {None}, ["type 'STR_UNITTEST' is not in the project"]),
+    "SCL-UnitTesting/addMessageFail.scl": ({"ADDMESSAGEFAIL": "ok"}, set(), set(),
+                                           ["unknown function 'UINT_TO_WSTRING_ABS'"]),
+    "SCL-UnitTesting/BeforeAll.scl": ({"BEFOREALL": "ok"}, set(), set(),
+                                      ["'DB_UNITTESTCONTROL.START' is from a library"]),
+    "plc-seven-segment-display/Main.scl": ({"MAIN": "error"}, set(), set(), ["unknown variable 'P1'"]),
+    "plc-seven-segment-display/BCDToChar.scl": ({"BCDTOCHAR": "ok"}, set(), set(),
+                                                ["unknown function 'BYTE_TO_CHAR'"]),
+    "plc-seven-segment-display/printChar.scl": ({"PRINTCHAR": "error"}, set(), set(), ["unknown variable 'O1'"]),
+    # #len is a local and LEN( the function: with the # gone the runtime resolves LEN to the local
+    "plc-seven-segment-display/printString.scl": ({"PRINTSTRING": "error"}, set(), set(),
+                                                  ["a INT cannot be called"]),
 }
 
 
 def test_every_fixture_is_listed():
-    on_disk = {p.name for p in DATA.iterdir() if p.suffix in (".scl", ".db", ".udt")}
+    on_disk = {p.relative_to(DATA).as_posix() for p in DATA.rglob("*") if p.suffix in (".scl", ".db", ".udt")}
     assert on_disk == set(FIXTURES)
     sources = (DATA / "SOURCES.md").read_text(encoding="utf-8")
     for name in on_disk:
         assert f"`{name}`" in sources, name
+    projects = {name.split("/")[0] for name in on_disk}
+    assert len(on_disk) >= 5 and len(projects) >= 3
 
 
 @pytest.mark.parametrize("name", sorted(FIXTURES))
@@ -48,20 +68,31 @@ def test_real_export_parses_and_checks(name):
         assert finding in said, (finding, said)
 
 
+def test_the_unit_test_project_loads_as_a_whole():
+    """The SCL-UnitTesting files together: the OB calls the FB through its instance DB, the DB of a
+    UDT holds a TON_TIME, the functions read and write global DBs with "DB".member."""
+    project = load_project(sorted((DATA / "SCL-UnitTesting").iterdir()))
+    assert {"MAIN", "UNITTEST", "FC_ADD", "BEFOREALL", "ADDMESSAGEFAIL"} <= set(project.pous)
+    instances = {v.name: v.type.name for g in project.globals for v in g.vars}
+    assert instances == {"IDB_UNITTEST": "UNITTEST", "DB_UNITTEST": "STR_UNITTEST"}
+    udt = {f.name: f.type.name for f in project.types["STR_UNITTEST"].spec.fields}
+    assert udt["DELAYBEFOREALL"] == "TON"
+
+
 def test_real_export_declarations():
     """Spot checks against the text of the exports: quoted names, inline structs, attributes."""
-    damper = load_project(DATA / "DamperDigital.scl").pous["DAMPERDIGITAL"]
+    damper = load_project(DATA / "tia-portal-mcp/DamperDigital.scl").pous["DAMPERDIGITAL"]
     sections = {v.name: v.section for v in damper.vars}
     assert sections["TYPE"] == "VAR_INPUT"  # "Type", a quoted name that is a keyword elsewhere
     assert sections["MANUALOPEN"] == "VAR_IN_OUT"
     assert [v.name for v in damper.vars if v.type.name == "IEC_TIMER"] == [
         "NOTOPENEDTON", "NOTCLOSEDTON", "DOUBLESIGNALTON"]
-    analog = load_project(DATA / "AnalogInput.scl")
+    analog = load_project(DATA / "tia-portal-mcp/AnalogInput.scl")
     timers = [v for v in analog.pous["ANALOGINPUT"].vars if v.name.startswith("TON_")]
     assert {v.type.name for v in timers} == {"TON"}  # TON_TIME is the IEC TON
     limits = {f.name: f for f in analog.types["ANALOGINPUTSETTINGS"].spec.fields}["LIMITS"]
     assert [f.name for f in limits.type.fields] == ["REGMIN", "REGMAX", "REGALARMDELAY"]
-    db = load_project(DATA / "Simulation_DB.db").globals[0]
+    db = load_project(DATA / "tia-portal-mcp/Simulation_DB.db").globals[0]
     assert [v.name for v in db.vars] == ["SIMULATION", "DIGITALINPUTS", "TANKLEVEL"]
 
 
@@ -288,3 +319,40 @@ def test_command_line_check_names_the_file(tmp_path, capsys):
     assert main(["st", "check", str(bad)]) == 2
     err = capsys.readouterr().err
     assert "bad.scl" in err and "line 3" in err and "Traceback" not in err
+
+
+def test_slices_typed_strings_and_quoted_names_that_are_no_identifiers():
+    text = """FUNCTION_BLOCK "Bits and text"
+   VAR_OUTPUT
+      b : Byte;
+      x : Bool;
+      s : WString;
+      c : String;
+   END_VAR
+BEGIN
+   #b.%X0 := TRUE;
+   #b.%X3 := TRUE;
+   #x := #b.%X3 AND NOT #b.%X1;
+   #s := WSTRING#'it$'s ok';
+   #c := STRING#'#b.%X0 // (* not code *)';
+END_FUNCTION_BLOCK
+
+DATA_BLOCK "Bits and text DB" "Bits and text"
+BEGIN
+END_DATA_BLOCK
+
+ORGANIZATION_BLOCK "Cyclic interrupt"
+BEGIN
+   "Bits and text DB"();
+END_ORGANIZATION_BLOCK
+"""
+    project = load_project_text(text, "bits.scl")
+    assert set(project.pous) == {"BITS__20AND__20TEXT", "CYCLIC__20INTERRUPT"}
+    rt = Runtime(project, program="CYCLIC__20INTERRUPT", dt_ms=10)
+    rt.scan()
+    assert rt.read("BITS__20AND__20TEXT__20DB.B") == 0b1001
+    assert rt.read("BITS__20AND__20TEXT__20DB.X") is True
+    assert rt.read("BITS__20AND__20TEXT__20DB.C") == "#b.%X0 // (* not code *)"
+    assert rt.read("BITS__20AND__20TEXT__20DB.S") == "it's ok"
+    with pytest.raises(StError, match="unterminated string"):
+        load_project_text('FUNCTION "F" : Void\nBEGIN\n   #s := WSTRING#\'open;\nEND_FUNCTION\n', "bad.scl")

@@ -50,12 +50,13 @@ def deceleration_point(pos_des: float, x2: float, vmax: float, *, x1: float, a: 
     v_p^2 = a (pos_des - x1) + x2^2 / 2 (the distances (v_p^2 - x2^2) / 2a and
     v_p^2 / 2a add up to pos_des - x1), capped at vmax, where it cruises;
     the braking point is pos_des - v_p^2 / (2 a). The arm is taken to cruise
-    at vmax (the example's vDes = vmax). A destination behind the arm (moving
-    at x2 <= 0) is the mirror image: the point is pos_des + v_p^2 / (2 a).
+    at vmax (the example's vDes = vmax). A destination behind the arm is the
+    mirror image (x2 is then the speed towards it, taken as <= 0): the point is
+    pos_des + v_p^2 / (2 a).
     """
     if a <= 0:
         raise ValueError(f"f(posDes, x2, vmax): the deceleration a must be positive, not {a}")
-    if pos_des < x1 and x2 <= 0:
+    if pos_des < x1:
         return -deceleration_point(-pos_des, -x2, vmax, x1=-x1, a=a)
     peak = min(vmax, math.sqrt(max(0.0, a * (pos_des - x1) + x2 * x2 / 2)))
     return pos_des - peak * peak / (2 * a)

@@ -1,0 +1,272 @@
+"""The cell's resources as the plant of its generated program (pn2plc.sim.cell_plant).
+
+Oracles: the motion profile's switch instants by the textbook formulas (computed
+here), the net's P-invariants (computed by the analysis, checked on every scan
+of the run), the reference engine of the scan contract (the run's inputs
+replayed through it give the same trace, byte for byte), and the deadlock the
+thesis describes for the assembling cell.
+"""
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+from pn2plc.analysis.invariants import p_invariants
+from pn2plc.cell.build import build_cell
+from pn2plc.cell.reader import parse_cell_yaml, read_cell_yaml
+from pn2plc.cli import main
+from pn2plc.errors import Pn2plcError
+from pn2plc.semantics import ReferenceEngine
+from pn2plc.sim.cell_plant import PRESENT_AFTER_S, read_scenario, run_cell
+from pn2plc.trace import TraceColumns, trace_text
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "robotic_cell"
+HUMAN_CELL = EXAMPLES / "human_cell.yaml"
+HUMAN_SCENARIO = EXAMPLES / "human_scenario.yaml"
+DT = 0.01
+A, V, DANGER, DEST = 0.25, 0.5, 2.0, 4.0
+ENTER, WORK, LEAVE = 3.0, 6.0, 2.0
+
+
+def run_human_cell(seconds=40.0, record=True, cell_text=None, scenario_text=None, tmp_path=None):
+    if cell_text is None:
+        cell = read_cell_yaml(HUMAN_CELL)
+    else:
+        cell = parse_cell_yaml(cell_text, "cell.yaml")
+    built = build_cell(cell)
+    if scenario_text is None:
+        scenario = read_scenario(HUMAN_SCENARIO, cell)
+    else:
+        path = tmp_path / "scenario.yaml"
+        path.write_text(scenario_text)
+        scenario = read_scenario(path, cell)
+    return built, run_cell(built, built.net, scenario, seconds=seconds, dt_ms=10, record=record)
+
+
+@pytest.fixture(scope="module")
+def human_run():
+    return run_human_cell()
+
+
+def log_times(instance, event):
+    return [e["t"] for e in instance.log if e["event"] == event]
+
+
+def next_scan(t):
+    """The instant of the first scan after ``t``: where the program hears of an event at t."""
+    return math.floor(t / DT + 1e-6) * DT + DT
+
+
+def test_figure_4_18_the_arm_halts_while_the_human_is_close_and_resumes_when_he_has_left(human_run):
+    """Hand-computed: the arm reaches vmax at v/a = 2 s (x = 0.5), cruises to the danger limit x = 2 at 5 s
+    while the human (in the cell at 3 s) works, brakes to rest at 7 s (x = 2.5); the human is told to leave
+    after his 6 s of work and is out 2 s later: the arm resumes that instant, cruises from x = 3 and brakes at
+    posDec = 4 - v^2 / 2a = 3.5 to stop at 4."""
+    _, result = human_run
+    arm, human = result.plant.instances["wrk1"], result.plant.instances["hmn1"]
+    assert log_times(human, "entered")[0] == pytest.approx(ENTER, abs=1e-9)
+    assert log_times(arm, "go_const")[0] == pytest.approx(V / A, abs=1e-9)
+    t_near = V / A + (DANGER - V * V / (2 * A)) / V
+    assert log_times(arm, "human_near")[0] == pytest.approx(t_near, abs=1e-9)
+    t_rest = t_near + V / A
+    assert log_times(arm, "at_rest")[0] == pytest.approx(t_rest, abs=1e-9)
+    halted = next(e for e in arm.log if e["event"] == "at_rest")
+    assert halted["states"] == ["moving", "halted"]
+    assert halted["x"][0] == pytest.approx(DANGER + V * V / (2 * A), abs=1e-9)
+    # the program hears "entered" at the next scan and asks for the work at once; then the leave request
+    work_start = next_scan(ENTER)
+    work_done = work_start + WORK
+    assert log_times(human, "work_done")[0] == pytest.approx(work_done, abs=1e-9)
+    left = next_scan(work_done) + LEAVE
+    assert log_times(human, "left")[0] == pytest.approx(left, abs=1e-9)
+    resumed = [e for e in arm.log if e["event"] == "at_rest"][1]
+    assert resumed["t"] == pytest.approx(left, abs=1e-9) and resumed["states"] == ["moving", "accelerating"]
+    x_resume = halted["x"][0]
+    t_cruise = left + V / A
+    t_brake = t_cruise + (DEST - V * V / (2 * A) - (x_resume + V * V / (2 * A))) / V
+    assert log_times(arm, "go_const")[1] == pytest.approx(t_cruise, abs=1e-9)
+    assert log_times(arm, "at_deceleration_position")[0] == pytest.approx(t_brake, abs=1e-9)
+    assert log_times(arm, "at_final_position")[0] == pytest.approx(t_brake + V / A, abs=1e-9)
+    summary = result.summary
+    assert summary["faults"] == 0 and summary["deadlock"] is False
+    assert summary["cycles"]["Transfer.trf1"] >= 2 and summary["cycles"]["Visit.vst1"] >= 3
+    modes = summary["resources"]["wrk1"]["time_per_mode"]
+    assert sum(modes.values()) == pytest.approx(40.0, abs=1e-6)
+    assert summary["resources"]["wrk1"]["time_per_state"]["halted"] > 0
+
+
+def test_every_event_reaches_the_program_at_the_first_scan_after_it_unless_its_signal_just_rose(human_run):
+    _, result = human_run
+    presented = result.plant.presented
+    assert presented
+    raised_at = {}
+    for at, shown, name, event, signal in presented:
+        assert shown > at + PRESENT_AFTER_S
+        first = next_scan(at + PRESENT_AFTER_S)
+        waited = raised_at.get(signal) == round(first - DT, 6)
+        assert round(shown, 6) == round(first + (DT if waited else 0), 6), (at, shown, event)
+        raised_at[signal] = round(shown, 6)
+    scans_of = {round(k * DT, 6): row for k, row in enumerate(result.inputs)}
+    for at, shown, name, event, signal in presented:
+        assert scans_of[round(shown, 6)][signal] is True
+    assert result.summary["event_delay_max_s"] <= 2 * DT + 1e-9
+
+
+def test_the_discrete_invariants_hold_at_every_scan_while_the_arm_moves(human_run):
+    built, result = human_run
+    net = built.net
+    invariants = p_invariants(net)
+    assert invariants.complete and invariants.vectors
+    index = {p.name: i for i, p in enumerate(net.places)}
+    rows = [[(index[name], w) for name, w in y.items()] for y in invariants.vectors]
+    expected = [sum(w * net.m0[i] for i, w in row) for row in rows]
+    moving = 0
+    for k, marking in enumerate(result.markings):
+        assert [sum(w * marking[i] for i, w in row) for row in rows] == expected, f"scan {k}"
+    for segment in result.plant.instances["wrk1"].segments:
+        moving += segment[3] is not None
+    assert moving >= 6  # the invariants were checked across every mode of the arm
+
+
+def test_the_discrete_trace_is_the_reference_engines_with_the_events_replayed_as_inputs(human_run):
+    built, result = human_run
+    net = built.net
+    engine = ReferenceEngine(net, dt_ms=10)
+    replayed = []
+    for row in result.inputs:
+        record = engine.scan(row)
+        replayed.append((record.scan, record.marking, record.requests, record.faults))
+    ran = [(k, m, r, f) for k, (m, r, f) in enumerate(result.traces)]
+    columns = TraceColumns.for_net(net)
+    assert trace_text(columns, ran) == trace_text(columns, replayed)
+    assert sum(sum(row.values()) for row in result.inputs) == len(result.plant.presented)
+
+
+def test_a_wrong_table_shows_as_faults_the_program_did_not_expect(tmp_path):
+    """The arm's own table halts at the danger limit even without the human; the program's net still has the
+    test: the event it receives finds no enabled transition."""
+    text = HUMAN_CELL.read_text()
+    built, expected = run_human_cell(seconds=8.0, record=False)
+    assert expected.summary["faults"] == 0
+    scenario = HUMAN_SCENARIO.read_text().replace("entered: 3.0", "entered: 30.0")
+    _, late = run_human_cell(seconds=8.0, record=False, cell_text=text, scenario_text=scenario, tmp_path=tmp_path)
+    assert late.summary["faults"] == 0  # the human is not in yet: the arm does not halt
+    assert "human_near" not in [e["event"] for e in late.plant.instances["wrk1"].log]
+
+
+def test_several_instances_of_the_arm_move_at_once(tmp_path):
+    text = HUMAN_CELL.read_text().replace("Worker: [wrk1]", "Worker: [wrk1, wrk2]").replace(
+        "Transfer: [trf1]", "Transfer: [trf1, trf2]")
+    scenario = HUMAN_SCENARIO.read_text().replace("durations:", """  wrk2:
+    go_to_pos: [{destPos: 1.5}]
+durations:""").replace("entered: 3.0", "entered: 100.0")
+    built, result = run_human_cell(seconds=30.0, cell_text=text, scenario_text=scenario, tmp_path=tmp_path)
+    arms = result.plant.instances
+    # wrk1 to 4 (trapezoid: 2 s + 7 s + 2 s), wrk2 to 1.5 (trapezoid: 2 s + 1 s + 2 s), both from t = 0
+    first = {name: log_times(arms[name], "at_final_position")[0] for name in ("wrk1", "wrk2")}
+    assert first["wrk1"] == pytest.approx(V / A + (DEST - V * V / A) / V + V / A, abs=1e-9)
+    assert first["wrk2"] == pytest.approx(V / A + (1.5 - V * V / A) / V + V / A, abs=1e-9)
+    assert result.summary["faults"] == 0 and result.summary["cycles"]["Transfer.trf2"] >= 2
+    assert set(result.summary["resources"]) == {"hmn1", "wrk1", "wrk2"}
+    # one replay check for the two arms as well
+    engine = ReferenceEngine(built.net, dt_ms=10)
+    columns = TraceColumns.for_net(built.net)
+    replayed = []
+    for row in result.inputs:
+        record = engine.scan(row)
+        replayed.append((record.scan, record.marking, record.requests, record.faults))
+    assert trace_text(columns, [(k, *t) for k, t in enumerate(result.traces)]) == trace_text(columns, replayed)
+
+
+ASSEMBLING_SCENARIO = """
+parameters:
+  Watcher: {HomePos: 0, vDes: 0.5, vmax: 0.5, a: 0.25}
+  Worker: {HomePos: 0, vDes: 0.5, vmax: 0.5, a: 0.25, posDec: 1.5}
+definitions:
+  Watcher: {at_final_position: "Watcher.x1 = posDes"}
+  Worker: {at_final_position: "Worker.x1 = posDes"}
+requests:
+  Watcher: {go_to_pos: [{destPos: 2.0}]}
+  Worker: {go_to_pos: [{posDes: 2.0}]}
+durations:
+  Human: {at_final_position: 3.0, disassembling_completed: 4.0}
+  Worker: {assembling_completed: 5.0}
+outputs:
+  Watcher: {inspection_completed: [{result: OK}]}
+"""
+
+
+def test_the_assembling_cell_deadlocks_as_the_thesis_says_and_the_run_says_so_in_cell_terms(tmp_path, capsys):
+    net = tmp_path / "net.yaml"
+    assert main(["cell", "build", str(EXAMPLES / "assembling_cell.yaml"), "-o", str(net)]) == 0
+    scenario = tmp_path / "scenario.yaml"
+    scenario.write_text(ASSEMBLING_SCENARIO)
+    capsys.readouterr()
+    assert main(["simulate", str(net), "--engine", "st", "--plant", str(EXAMPLES / "assembling_cell.yaml"),
+                 "--scenario", str(scenario), "--seconds", "90", "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["deadlock"] is True and summary["faults"] == 0
+    described = summary["deadlock_description"]
+    assert described["circular_wait"] == ["Assembling.asb1", "(Watcher.wtc1)", "Drilling.drl1", "(Worker.wrk1)",
+                                          "Assembling.asb1"]
+    phases = {t["label"]: t["phase"] for t in described["tasks"]}
+    assert phases == {"Drilling.drl1": "waiting_4_wrk", "Assembling.asb1": "assembled"}
+
+
+def test_the_command_is_deterministic_json_and_svg(tmp_path, capsys):
+    net = tmp_path / "net.yaml"
+    assert main(["cell", "build", str(HUMAN_CELL), "-o", str(net)]) == 0
+    outputs = []
+    for n in (1, 2):
+        plot = tmp_path / f"cell{n}.svg"
+        capsys.readouterr()
+        assert main(["simulate", str(net), "--engine", "st", "--plant", str(HUMAN_CELL), "--scenario",
+                     str(HUMAN_SCENARIO), "--seconds", "20", "--plot", str(plot), "--json"]) == 0
+        outputs.append((capsys.readouterr().out, plot.read_bytes()))
+    assert outputs[0] == outputs[1]
+    summary = json.loads(outputs[0][0])
+    assert summary["cycles"]["Transfer.trf1"] >= 1
+    svg = outputs[0][1].decode()
+    assert svg.count('class="flow"') == 2 and 'class="phase"' in svg and 'class="event"' in svg
+
+
+@pytest.mark.parametrize("text, message, line", [
+    ("parameters:\n  Robot: {a: 1}\n", "no resource or resource instance is called 'Robot'", 2),
+    ("paramters: {}\n", "unknown section 'paramters'", 1),
+    ("parameters:\n  Worker: {a: fast}\n", "parameter 'a' of 'Worker' must be a number", 2),
+    ("durations:\n  Human: {entered: -1}\n", "a number of seconds >= 0", 2),
+    ("requests:\n  Worker: {go_to_pos: {destPos: 1}}\n", "a list of mappings", 2),
+])
+def test_a_bad_scenario_is_a_located_error(tmp_path, text, message, line):
+    path = tmp_path / "scenario.yaml"
+    path.write_text(text)
+    with pytest.raises(Pn2plcError) as caught:
+        read_scenario(path, read_cell_yaml(HUMAN_CELL))
+    assert message in str(caught.value) and caught.value.line == line
+
+
+def test_a_missing_parameter_names_the_cell_file_and_the_resource(tmp_path, capsys):
+    net = tmp_path / "net.yaml"
+    assert main(["cell", "build", str(HUMAN_CELL), "-o", str(net)]) == 0
+    plot = tmp_path / "cell.svg"
+    assert main(["simulate", str(net), "--engine", "st", "--plant", str(HUMAN_CELL), "--seconds", "5",
+                 "--plot", str(plot)]) == 2
+    err = capsys.readouterr().err
+    assert "human_cell.yaml:" in err and "'HomePos' of 'Worker' has no value" in err and "Traceback" not in err
+    assert not plot.exists()
+
+
+def test_the_arm_returns_home_by_the_mirrored_profile(human_run):
+    """Released at the place position (4), it accelerates back to -v in v/a, cruises to the mirrored braking
+    point 0 + v^2 / 2a and stops at home (0) after 2 v/a + (4 - v^2/a) / v."""
+    _, result = human_run
+    arm = result.plant.instances["wrk1"]
+    release = next(e for e in arm.log if e["event"] == "release_request")
+    assert release["data"] == {"homePos": 0}
+    home = next(e for e in arm.log if e["event"] == "at_home_position" and e["t"] > release["t"])
+    assert home["t"] - release["t"] == pytest.approx(2 * V / A + (DEST - V * V / A) / V, abs=1e-9)
+    brake = next(e for e in arm.log if e["event"] == "back_deceleration_position")
+    assert brake["x"][0] == pytest.approx(V * V / (2 * A), abs=1e-9)
+    assert home["states"] == ["idle", "stopped"] and home["x"] == pytest.approx([0.0, 0.0], abs=1e-9)

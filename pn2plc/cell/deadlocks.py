@@ -215,15 +215,22 @@ class _Explainer:
             if only is not None and f"{info['block']}.{info['instance']}" not in only:
                 continue
             task = self.cell.block(info["block"])
-            rows = [row for row in task.rows if row.source == info["phase"]]
+            hearing = info.get("hearing")  # part way through a completion heard from several instances
+            rows = [task.rows[hearing["row"] - 1]] if hearing else [row for row in task.rows
+                                                                    if row.source == info["phase"]]
             waits = []
             for row in rows:
                 for alt in row.alternatives:
                     event = alt.events[0] if alt.events else row.condition
+                    if hearing and event != hearing["event"]:
+                        continue
                     needs = []
                     for link in task.links_of(event):
                         held = info["holds"].get(link.resource)
                         instances = held if held else list(self.cell.instances.get(link.resource, ()))
+                        if hearing:  # the instances it has not heard yet
+                            instances = [i for r, i in hearing["involved"]
+                                         if r == link.resource and [r, i] not in hearing["heard"]]
                         candidates = [{"instance": i, "states": resource_states.get((link.resource, i), []),
                                        "held_by": holders.get((link.resource, i))} for i in instances]
                         needs.append({"resource": link.resource, "count": link.count, "role": link.role,

@@ -9,6 +9,17 @@ carry the instances it holds, so the colour refinement (step 2) is the
 holding of :mod:`pn2plc.cell.holding`: a task place's colours are (task
 instance, instances held of each resource held in that phase).
 
+A service completion involving more than one resource instance (``count: 2``,
+or links to several resources) is heard from every one of them: the
+completion is not one event but one per instance, each on that instance's
+own completion output and in any order. Its merged transition therefore has
+*hearing* occurrences: each takes one instance's completion (that instance's
+rows on the event) and moves the task from its phase, or from a hearing place
+saying which instances it has heard so far, to the next hearing place, or to
+the row's target phase when it hears the last one (the row's state tests are
+checked then). With a single instance the completion is one occurrence, as
+in the thesis.
+
 Resources with several concurrent parts (the watcher's service part and its
 motion part, started in ``idle`` and ``stopped``) take part in a service event
 with one row of every part that has rows on that event, all firing at once;
@@ -44,6 +55,7 @@ class ColouredPlace:
     key: str  # state or phase name, or the delay place of a timed row
     kind: str  # "state" | "phase" | "delay"
     colours: tuple  # resource: (instance,); task: (instance, ((resource, (instances...)), ...))
+    hearing: dict | None = None  # a hearing place: its row, event, those heard, per colour those involved
 
 
 @dataclass(frozen=True)
@@ -64,6 +76,8 @@ class Occurrence:
     pre: dict  # (block, key, colour) -> weight
     post: dict
     reads: tuple = ()  # (block, key, colour) tested, not consumed
+    hears: tuple | None = None  # a completion heard from one of several instances: (resource, instance)
+    heard: tuple = ()  # the (resource, instance) pairs heard before this occurrence
 
 
 @dataclass
@@ -83,7 +97,9 @@ class MergedTransition:
 
     @property
     def colour_count(self) -> int:
-        return len(self.occurrences)
+        """Occurrence colours (step 1.2): the occurrences, the hearing ones of one binding counted once."""
+        hearing = {(o.colour, tuple(sorted(o.instances.items()))) for o in self.occurrences if o.hears}
+        return sum(1 for o in self.occurrences if not o.hears) + len(hearing)
 
 
 @dataclass
@@ -205,6 +221,11 @@ class _Builder:
                     reactions = [self._reactions(self.cell.resource(link.resource), link.resource_event, instance)
                                  for link, subset in zip(links, subsets) for instance in subset]
                     task_tests = self._test_alternatives(conjunct.tests, task.name, t)
+                    involved = tuple((link.resource, i) for link, subset in zip(links, subsets) for i in subset)
+                    if kind == COMPLETION and len(involved) > 1:
+                        self._hearing(merged, task, row, (t, held), (t, colour_after), links, subsets, involved,
+                                      task_tests)
+                        continue
                     for combo in itertools.product(task_tests, *reactions):
                         reads, moves = list(combo[0]), []
                         for reaction_moves, reaction_reads in combo[1:]:
@@ -219,6 +240,57 @@ class _Builder:
                             colour=(t, held), instances={l.resource: s for l, s in zip(links, subsets)},
                             moves=tuple(moves), pre=pre, post=post, reads=read_set))
         self.transitions.append(merged)
+
+    def _hearing(self, merged, task, row, colour, colour_after, links, subsets, involved, task_tests):
+        """The occurrences of a completion heard from each of the ``involved`` instances, in any order."""
+        event = merged.event
+        resource_event = {link.resource: link.resource_event for link in links}
+        chosen = any(link.resource not in dict(colour[1]) or link.role == ACQUIRE for link in links)
+
+        def place(heard: tuple) -> tuple:
+            if not heard:
+                return (task.name, row.source, colour)
+            names = "+".join(i for _, i in heard)
+            key = f"{row.source}.{event}{self._row_tag(task, row)}.heard_{names}"
+            if chosen:  # the instances were chosen at this completion: the place says which
+                key += ".of_" + "+".join(i for _, i in involved)
+            if (task.name, key) not in self.places:
+                info = {"row": row.index, "conjunct": merged.conjunct, "event": event, "phase": row.source,
+                        "heard": heard, "involved": {}}  # colour -> the instances involved
+                self.places[(task.name, key)] = ColouredPlace(task.name, key, "hearing", (), info)
+            cp = self.places[(task.name, key)]
+            if colour not in cp.colours:
+                cp.hearing["involved"][colour] = involved
+                self.places[(task.name, key)] = ColouredPlace(task.name, key, "hearing", cp.colours + (colour,),
+                                                              cp.hearing)
+            return (task.name, key, colour)
+
+        instances = {link.resource: subset for link, subset in zip(links, subsets)}
+        for size in range(len(involved)):
+            for heard in itertools.combinations(involved, size):
+                for resource, instance in involved:
+                    if (resource, instance) in heard:
+                        continue
+                    after = tuple(x for x in involved if x in heard or x == (resource, instance))
+                    last = len(after) == len(involved)
+                    source = place(heard)
+                    target = (task.name, row.target, colour_after) if last else place(after)
+                    reactions = self._reactions(self.cell.resource(resource), resource_event[resource], instance)
+                    for tests, (moves, reaction_reads) in itertools.product(task_tests if last else [()],
+                                                                          reactions):
+                        pre, post = {source: 1}, {target: 1}
+                        self._add_moves(moves, pre, post)
+                        read_set = tuple(dict.fromkeys(list(tests) + list(reaction_reads)))
+                        _add_reads(read_set, pre, post)
+                        merged.occurrences.append(Occurrence(
+                            colour=colour, instances=dict(instances), moves=tuple(moves), pre=pre, post=post,
+                            reads=read_set, hears=(resource, instance), heard=heard))
+
+    @staticmethod
+    def _row_tag(task, row) -> str:
+        """``.r<n>`` when another row of the task leaves the same phase on the same condition."""
+        same = [r for r in task.rows if r.source == row.source and r.condition == row.condition]
+        return f".r{row.index + 1}" if len(same) > 1 else ""
 
     # ------------------------------------------------------------------ how a resource reacts to an event
     def _reacting_parts(self, resource, event) -> dict:

@@ -10,10 +10,16 @@ of the resource that stays where it is) says so: ``...wtc_go_to_pos.if_moving``.
 A name that would still be shared gets the phase (state) it leaves, then the
 resource states it leaves, then a number.
 
+A completion heard from several instances (:mod:`pn2plc.cell.merge`) has a
+place per set of instances heard so far, ``Job.j1.working.done.heard_m1``
+(followed by ``.of_m1+m2`` when the instances were chosen at the completion,
+then the instances held), and a transition per instance heard, ending in
+``.hear_m2`` (``.hear_m2.after_m1`` once m1 was heard).
+
 Bindings: a task's service request is a controllable transition driving the
 request inputs of the instances it involves (``wtc1.go_to_pos``); a service
 completion is uncontrollable and listens to the completion output of the
-(first) instance involved; a resource's internal event is uncontrollable on
+instance it involves (of the one it hears, when it involves several); a resource's internal event is uncontrollable on
 that instance's output of the same name; a row with a duration ends with a
 timed transition. Comparisons of continuous states or data, which the net
 cannot decide, become a guard (controllable) or the signal (uncontrollable)
@@ -61,6 +67,14 @@ def unfold(model: ColouredModel) -> Unfolding:
                 name = f"{block}.{colour[0]}.{key}{held_suffix(colour[1])}"
                 info = {"block": block, "instance": colour[0], "kind": "phase", "phase": key,
                         "holds": {r: list(s) for r, s in colour[1]}}
+            elif cp.kind == "hearing":  # still in the phase it leaves, for whoever reads the map
+                name = f"{block}.{colour[0]}.{key}{held_suffix(colour[1])}"
+                hearing = cp.hearing
+                info = {"block": block, "instance": colour[0], "kind": "phase", "phase": hearing["phase"],
+                        "holds": {r: list(s) for r, s in colour[1]},
+                        "hearing": {"row": hearing["row"] + 1, "event": hearing["event"],
+                                    "involved": [list(x) for x in hearing["involved"][colour]],
+                                    "heard": [list(x) for x in hearing["heard"]]}}
             else:
                 name = f"{block}.{colour[0]}.{key}"
                 info = {"block": block, "instance": colour[0], "kind": cp.kind,
@@ -83,6 +97,10 @@ def unfold(model: ColouredModel) -> Unfolding:
                 involved = held | {r: subset for r, subset in occurrence.instances.items()
                                    if r not in held and ambiguous(r, subset)}
                 base += held_suffix(sorted(involved.items()))
+            if occurrence.hears:
+                base += f".hear_{occurrence.hears[1]}"
+                if occurrence.heard:
+                    base += ".after_" + "+".join(i for _, i in occurrence.heard)
             via = "_".join(cell.resource(mv.resource).rows[mv.row].source for mv in occurrence.moves)
             tests = "_".join(place_of[p].rsplit(".", 1)[-1] for p in occurrence.reads)
             tested = f".if_{tests}" if tests else ""
@@ -101,6 +119,9 @@ def unfold(model: ColouredModel) -> Unfolding:
                 info["comparisons"] = list(merged.comparisons)
             if len(occurrence.colour) > 1:
                 info["holds"] = {r: list(s) for r, s in occurrence.colour[1]}
+            if occurrence.hears:
+                info["hears"] = list(occurrence.hears)
+                info["heard"] = [list(x) for x in occurrence.heard]
             drafts.append((m, occurrence, candidates, fields, info))
 
     names = _unique([d[2] for d in drafts], reserved={p.name for p in places})
@@ -131,11 +152,15 @@ def _binding(merged, occurrence, instance: str, label: str) -> dict:
         return {"kind": CONTROLLABLE, "request": request or None,
                 "guard": program_input if merged.comparisons else None}
     if merged.kind == COMPLETION:
-        link = merged.links[0]
-        first = occurrence.instances[link.resource][0]
         if merged.comparisons:
             return {"kind": UNCONTROLLABLE, "signal": program_input}
-        return {"kind": UNCONTROLLABLE, "event": f"{first}.{link.resource_event}"}
+        if occurrence.hears:  # one of several instances: its own completion output
+            resource, heard = occurrence.hears
+            link = next(link for link in merged.links if link.resource == resource)
+        else:
+            link = merged.links[0]
+            heard = occurrence.instances[link.resource][0]  # the one instance involved
+        return {"kind": UNCONTROLLABLE, "event": f"{heard}.{link.resource_event}"}
     assert merged.kind == RESOURCE_INTERNAL  # the resource's FB computes its own conditions
     return {"kind": UNCONTROLLABLE, "event": f"{instance}.{merged.event or condition}"}
 

@@ -8,7 +8,10 @@ involved reacts as a maximal step: every part that has rows on the event
 takes one of them (or stays, when its state has no row on the event), and at
 least one part moves. A state test ``B.s`` in a row's condition is met by any
 instance of B in state (phase) s, each such instance a firing of its own (the
-block's own tests: the same instance only). Its reachable graph must be the
+block's own tests: the same instance only). A completion involving several
+instances is heard from each of them on its own, in any order: the task
+records whom it has heard (and, in that state, is no longer in its phase for
+others' tests) and moves on with the last one. Its reachable graph must be the
 net's, marking for marking and firing for firing (with multiplicity), and
 every dead state must be reported.
 """
@@ -24,7 +27,7 @@ from hypothesis import strategies as st
 from pn2plc.analysis.reachability import explore
 from pn2plc.cell import parse_cell_yaml
 from pn2plc.cell.build import build_cell
-from pn2plc.cell.deadlocks import find_deadlocks
+from pn2plc.cell.deadlocks import find_deadlocks, unfinished_phase_places
 from pn2plc.cell.generator import random_cell_yaml
 
 
@@ -36,7 +39,7 @@ class Simulator:
     def initial(self):
         resources = tuple((r.name, i, tuple(sorted(r.initial))) for r in self.cell.resources
                           for i in self.inst.get(r.name, ()))
-        tasks = tuple((t.name, i, t.initial, ()) for t in self.cell.tasks for i in self.inst.get(t.name, ()))
+        tasks = tuple((t.name, i, t.initial, (), ()) for t in self.cell.tasks for i in self.inst.get(t.name, ()))
         return resources, tasks
 
     def _parts(self, resource, state_list):
@@ -94,43 +97,75 @@ class Simulator:
         block, name = test
         resources, tasks = state
         found = [i for r, i, states in resources if r == block and name in states]
-        found += [i for t, i, phase, _ in tasks if t == block and phase == name]
+        found += [i for t, i, phase, _, hearing in tasks if t == block and phase == name and not hearing]
         return [i for i in found if block != own_block or i == own_instance]
+
+    def _hear(self, marking, n, row, event, involved, hearing, done, tested):
+        """A completion of several instances: each instance's completion is heard on its own, in any order;
+        the task is done with the last one (and its state tests are checked then)."""
+        resources, tasks = marking
+        tname, ti, phase, held, _ = tasks[n]
+        pairs = tuple((l.resource, i) for l, i in involved)
+        heard = set(hearing[3]) if hearing else set()
+        out = []
+        for l, i in involved:
+            if (l.resource, i) in heard:
+                continue
+            now = heard | {(l.resource, i)}
+            last = len(now) == len(pairs)
+            if last and not tested:
+                continue
+            for new, ways in self.reactions(self.cell.resource(l.resource), l.resource_event, i, marking):
+                new_tasks = list(tasks)
+                new_tasks[n] = done if last else (tname, ti, phase, held,
+                                                   (row.index, event, pairs, tuple(x for x in pairs if x in now)))
+                new_r = tuple((r, j, new if (r, j) == (l.resource, i) else s) for r, j, s in resources)
+                out += [(new_r, tuple(new_tasks))] * (ways * (tested if last else 1))
+        return out
 
     def successors(self, marking):
         resources, tasks = marking
         rstate = {(r, i): s for r, i, s in resources}
         out = []
-        for n, (tname, ti, phase, held) in enumerate(tasks):
+        for n, (tname, ti, phase, held, hearing) in enumerate(tasks):
             task = self.cell.block(tname)
             held_map = dict(held)
             for row in task.rows:
-                if row.source != phase:
+                if row.source != phase or (hearing and row.index != hearing[0]):
                     continue
                 for alt in row.alternatives:
                     event = alt.events[0] if alt.events else None
-                    tested = math.prod(len(self.witnesses(test, tname, ti, marking)) for test in alt.tests)
-                    if not tested:
+                    if hearing and event != hearing[1]:
                         continue
+                    tested = math.prod(len(self.witnesses(test, tname, ti, marking)) for test in alt.tests)
                     links = task.links_of(event) if event else ()
-                    choices = [[held_map[l.resource]] if l.resource in held_map and l.role != "acquire"
-                               else list(itertools.combinations(self.inst[l.resource], l.count)) for l in links]
+                    if hearing:  # the instances were chosen when the first of them was heard
+                        choices = [[tuple(i for r, i in hearing[2] if r == l.resource)] for l in links]
+                    else:
+                        choices = [[held_map[l.resource]] if l.resource in held_map and l.role != "acquire"
+                                   else list(itertools.combinations(self.inst[l.resource], l.count)) for l in links]
                     for subsets in itertools.product(*choices):
                         involved = [(l, i) for l, s in zip(links, subsets) for i in s]
-                        reacts = [[((l.resource, i), new, ways) for new, ways in self.reactions(
-                            self.cell.resource(l.resource), l.resource_event, i, marking)]
-                            for l, i in involved]
                         after = dict(held_map)
                         for l, s in zip(links, subsets):
                             if l.role == "acquire":
                                 after[l.resource] = s
                             elif l.role == "release":
                                 del after[l.resource]
+                        done = (tname, ti, row.target, tuple(sorted(after.items())), ())
+                        if links and event not in task.requests and len(involved) > 1:
+                            out += self._hear(marking, n, row, event, involved, hearing, done, tested)
+                            continue
+                        if not tested:
+                            continue
+                        reacts = [[((l.resource, i), new, ways) for new, ways in self.reactions(
+                            self.cell.resource(l.resource), l.resource_event, i, marking)]
+                            for l, i in involved]
                         for combo in itertools.product(*reacts):
                             new_r = dict(rstate)
                             new_r.update({key: new for key, new, _ in combo})
                             new_tasks = list(tasks)
-                            new_tasks[n] = (tname, ti, row.target, tuple(sorted(after.items())))
+                            new_tasks[n] = done
                             ways = tested * math.prod(w for _, _, w in combo)
                             out += [(tuple((r, i, new_r[(r, i)]) for r, i, _ in resources), tuple(new_tasks))] * ways
         linked = {(l.resource, l.resource_event) for t in self.cell.tasks for l in t.links}
@@ -159,8 +194,11 @@ def _marking(built, state):
     by_meaning = {}
     for name, info in places.items():
         if info["kind"] == "phase":
+            hearing = info.get("hearing")
             key = (info["block"], info["instance"], info["phase"],
-                   tuple(sorted((r, tuple(i)) for r, i in info["holds"].items())))
+                   tuple(sorted((r, tuple(i)) for r, i in info["holds"].items())),
+                   (hearing["row"] - 1, hearing["event"], tuple(map(tuple, hearing["involved"])),
+                    tuple(map(tuple, hearing["heard"]))) if hearing else ())
         elif info["kind"] == "state":
             key = (info["block"], info["instance"], info["state"])
         else:
@@ -173,8 +211,8 @@ def _marking(built, state):
     for r, i, states in resources:
         for s in states:
             marked[by_meaning[(r, i, s)]] += 1
-    for t, i, phase, held in tasks:
-        marked[by_meaning[(t, i, phase, held)]] += 1
+    for task in tasks:
+        marked[by_meaning[task]] += 1
     return tuple(sorted(marked.items()))
 
 
@@ -250,3 +288,71 @@ def test_generated_cells_deadlock_and_are_reported():
     else:
         raise AssertionError("no deadlocking cell among 200 seeds")
     assert report.deadlocks[0].circular_wait
+
+
+TWO_OF_THREE = """
+name: two_of_three
+resources:
+  - name: M
+    kind: discrete
+    states: [idle, busy, working]
+    initial: [idle]
+    requests: [acq, run, rel]
+    completions: [done]
+    transitions:
+      - {from: idle, when: acq, to: busy}
+      - {from: busy, when: run, to: working}
+      - {from: working, when: done, to: busy}
+      - {from: busy, when: rel, to: idle}
+tasks:
+  - name: Job
+    phases: [ready, has, running, finished, released]
+    initial: ready
+    requests: [take, start, give]
+    completions: [end]
+    transitions:
+      - {from: ready, when: take, to: has}
+      - {from: has, when: start, to: running}
+      - {from: running, when: end, to: finished}
+      - {from: finished, when: give, to: released}
+      - {from: released, when: again, to: ready}
+    links:
+      - {event: take, resource: M, count: 2, role: acquire, as: acq}
+      - {event: start, resource: M, count: 2, as: run}
+      - {event: end, resource: M, count: 2, as: done}
+      - {event: give, resource: M, count: 2, role: release, as: rel}
+  - name: Probe
+    phases: [ready, has]
+    initial: ready
+    requests: [take, give]
+    transitions:
+      - {from: ready, when: take, to: has}
+      - {from: has, when: give, to: ready}
+    links:
+      - {event: take, resource: M, count: 1, role: acquire, as: acq}
+      - {event: give, resource: M, count: 1, role: release, as: rel}
+instances: {M: [m1, m2, m3], Job: [j1], Probe: [p1]}
+"""
+
+
+def test_a_service_of_two_of_three_instances_hears_both_completions():
+    """Job runs a service on 2 of the 3 machines: the completion is heard from each of the two, on its own
+    completion output, in either order, and only then is the job finished."""
+    assert _same_as_simulation(TWO_OF_THREE)
+    built = build_cell(parse_cell_yaml(TWO_OF_THREE, "two_of_three.yaml"))
+    info = built.unfolding.cell_map["transitions"]
+    completions = [t for t in built.net.transitions if info[t.name]["block"] == "Job"
+                   and info[t.name]["event"] == "end"]
+    assert len(completions) == 3 * 4  # C(3, 2) pairs, each heard first from either, then from the other
+    for t in completions:
+        moved = {row["instance"] for row in info[t.name]["rows"]}
+        assert moved == {info[t.name]["hears"][1]} and t.event == f"{moved.pop()}.done"
+    heard = {}
+    for t in completions:
+        pair = tuple(info[t.name]["resources"]["M"])
+        heard.setdefault(pair, set()).add(t.event)
+    assert heard == {pair: {f"{i}.done" for i in pair} for pair in [("m1", "m2"), ("m1", "m3"), ("m2", "m3")]}
+    # after one machine's completion the job waits for the other: reported in the cell's words
+    waiting = next(name for name, p in built.unfolding.cell_map["places"].items() if p.get("hearing"))
+    assert built.unfolding.cell_map["places"][waiting]["phase"] == "running"
+    assert waiting in unfinished_phase_places(built)

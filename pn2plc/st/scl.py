@@ -294,21 +294,48 @@ class SclParser(Parser):
         return A.GlobalVars(name, fields, self.pos(start), self.file)
 
     def _start_values(self, instance, fields) -> None:
-        """``member := value;`` after BEGIN: the start value of a variable of the DB (as an
-        initial value); a member of an instance or a structure is refused with its place."""
+        """``member := value;`` after BEGIN, the start values of the DB: of a variable of a global
+        DB, or of a member of the instance (``DRV1.SPEED := 1500;``), as initial values (nested
+        structured initialisers). An array element's start value is refused with its place."""
         while not self.at_kw("END_DATA_BLOCK"):
             if self.tok.kind == "EOF":
                 raise self.error("missing END_DATA_BLOCK")
             if self.accept(";"):
                 continue
             t = self.tok
-            name = self.ident("a variable of the data block")
-            if instance is not None or self.at(".", "[") or name not in fields:
-                raise self.error(f"start value of '{name}': only the data block's own variables can be given "
-                                 f"start values here", t)
+            path = [self.ident("a variable of the data block")]
+            while self.accept("."):
+                path.append(self.ident("a member name"))
+            if self.at("["):
+                raise self.error(f"start value of an element of '{'.'.join(path)}': array elements' start "
+                                 f"values are not read here", t)
             self.expect(":=")
-            fields[name].init = self.parse_initializer()
+            value = self.parse_initializer()
             self.expect(";")
+            if instance is not None:
+                decl, inner = instance, path
+            elif path[0] in fields:
+                decl, inner = fields[path[0]], path[1:]
+            else:
+                raise self.error(f"start value of '{path[0]}', which the data block does not declare", t)
+            if not inner:
+                decl.init = value
+                continue
+            if decl.init is None:
+                decl.init = A.StructInit([], self.pos(t))
+            node = decl.init
+            for k, name in enumerate(inner):
+                if not isinstance(node, A.StructInit):
+                    raise self.error(f"start value of '{'.'.join(path)}': '{'.'.join(path[:k + 1])}' already "
+                                     f"has a start value of its own", t)
+                if k == len(inner) - 1:
+                    node.fields = [(n, v) for n, v in node.fields if n != name] + [(name, value)]
+                    break
+                nxt = dict(node.fields).get(name)
+                if nxt is None:
+                    nxt = A.StructInit([], self.pos(t))
+                    node.fields.append((name, nxt))
+                node = nxt
 
     def parse_udt(self) -> A.TypeDecl:
         start = self.expect("TYPE")

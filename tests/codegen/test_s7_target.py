@@ -20,7 +20,7 @@ from pn2plc.cli.common import supervised
 from pn2plc.codegen import generate
 from pn2plc.codegen.targets.s7 import local_references
 from pn2plc.equivalence import Options, verify_exhaustive, verify_random
-from pn2plc.errors import Pn2plcError
+from pn2plc.errors import ModelError, Pn2plcError
 from pn2plc.io import load_net
 from pn2plc.model import PetriNet, Place, Transition
 from tests.codegen.codegen_harness import compare
@@ -162,6 +162,34 @@ def test_in_out_bindings_are_passed_at_every_call(tmp_path):
     assert "ADR(" not in files["SILOS_COORDINATION.scl"] and "POINTER" not in files["SILOS_COORDINATION.scl"]
 
 
+def test_parameters_are_start_values_of_the_instance_db(tmp_path):
+    from pn2plc.st import Runtime, load_project_text
+
+    project, files = s7_files(silos_of_one_type(tmp_path))
+    fb = files["SILOS_COORDINATION.scl"]
+    assert re.search(r"^      HEA2 : \"HEAT_SVC\";$", fb, re.M)  # no structured initialiser in the FB
+    db = read_blocks(files["SILOS_COORDINATION_DB.db"])["SILOS_COORDINATION_DB"][1]
+    starts = db.split("\nBEGIN\n", 1)[1].split()
+    assert " ".join(starts) == ("HEA2.T_HEAT := 60.0; MIX3.T_MIX := T#15s; MIX4.T_MIX := T#15s; "
+                                "HEA4.T_HEAT := 60.0;")
+    stub = "FUNCTION_BLOCK HEAT_SVC\nVAR_INPUT T_HEAT : REAL; END_VAR\nEND_FUNCTION_BLOCK\n"
+    loaded = load_project_text(stub, "stub.st")
+    loaded.merge(load_project_text("DATA_BLOCK \"D\" \"HEAT_SVC\"\nBEGIN\n   T_HEAT := 60.0;\nEND_DATA_BLOCK\n"
+                                   "ORGANIZATION_BLOCK \"M\"\nBEGIN\nEND_ORGANIZATION_BLOCK\n", "db.scl"))
+    assert Runtime(loaded, program="M").read("D.T_HEAT") == 60.0
+
+
+@pytest.mark.parametrize("initial, want", [
+    ("(T_HEAT := 60.0)", ["X.T_HEAT := 60.0;"]),
+    ("(A := 1, B := (C := 'x,y', D := [1, 2(0)]), E := MIN(1, 2))",
+     ["X.A := 1;", "X.B.C := 'x,y';", "X.B.D := [1, 2(0)];", "X.E := MIN(1, 2);"]),
+])
+def test_structured_initialisers_become_member_paths(initial, want):
+    from pn2plc.codegen.targets.s7 import start_values
+
+    assert start_values("X", initial) == want
+
+
 def test_silo_example_is_refused_with_the_reason():
     with pytest.raises(Pn2plcError, match="has no EXTENDS"):
         generate(supervised(load_net(str(SILOS))), target="s7", style="flat")
@@ -219,7 +247,12 @@ def test_exhaustive_on_a_small_net():
 @given(nets_with_traces(instances=True, max_places=5, max_transitions=5))
 def test_random_nets_run_trace_identical(case):
     net, rows = case
-    assert compare(net, generate(net, target="s7", style="flat"), rows) is None
+    try:
+        project = generate(net, target="s7", style="flat")
+    except ModelError as error:  # an instance called without the VAR_IN_OUT its FB type has (IEC wants it)
+        assert "which every call must pass" in error.message, error
+        return
+    assert compare(net, project, rows) is None
 
 
 def test_verify_command_line(tmp_path, capsys):

@@ -356,3 +356,68 @@ END_ORGANIZATION_BLOCK
     assert rt.read("BITS__20AND__20TEXT__20DB.S") == "it's ok"
     with pytest.raises(StError, match="unterminated string"):
         load_project_text('FUNCTION "F" : Void\nBEGIN\n   #s := WSTRING#\'open;\nEND_FUNCTION\n', "bad.scl")
+
+
+def test_start_values_of_data_blocks():
+    text = """TYPE "udt_Limits"
+   STRUCT
+      lo : Int;
+      hi : Int := 9;
+   END_STRUCT;
+END_TYPE
+
+FUNCTION_BLOCK "Inner"
+   VAR_INPUT
+      gain : Int := 1;
+   END_VAR
+   VAR_OUTPUT
+      y : Int;
+   END_VAR
+BEGIN
+   #y := 10 * #gain;
+END_FUNCTION_BLOCK
+
+FUNCTION_BLOCK "Outer"
+   VAR_OUTPUT
+      y : Int;
+   END_VAR
+   VAR
+      inner : "Inner";
+      limits : "udt_Limits";
+   END_VAR
+BEGIN
+   #inner();
+   #y := #inner.y + #limits.lo + #limits.hi;
+END_FUNCTION_BLOCK
+
+DATA_BLOCK "Outer_DB"
+NON_RETAIN
+"Outer"
+BEGIN
+   inner.gain := 4;
+   limits.lo := 200;
+END_DATA_BLOCK
+
+DATA_BLOCK "Globals"
+   VAR
+      limits : "udt_Limits";
+      count : Int;
+   END_VAR
+BEGIN
+   limits.hi := 70;
+   count := 3;
+END_DATA_BLOCK
+
+ORGANIZATION_BLOCK "Main"
+BEGIN
+   "Outer_DB"();
+END_ORGANIZATION_BLOCK
+"""
+    rt = Runtime(load_project_text(text, "db.scl"), program="MAIN", dt_ms=10)
+    rt.scan()
+    assert rt.read("OUTER_DB.Y") == 40 + 200 + 9
+    assert (rt.read("GLOBALS.LIMITS.LO"), rt.read("GLOBALS.LIMITS.HI"), rt.read("GLOBALS.COUNT")) == (0, 70, 3)
+    with pytest.raises(StError, match="array elements' start values") as caught:
+        load_project_text('DATA_BLOCK "D"\n   VAR\n      a : Array[1..2] of Int;\n   END_VAR\nBEGIN\n'
+                          '   a[1] := 5;\nEND_DATA_BLOCK\n', "bad.db")
+    assert (caught.value.line, caught.value.column) == (6, 4)

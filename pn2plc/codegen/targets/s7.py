@@ -170,12 +170,17 @@ class S7(Target):
         pointer = f"(* {project.header.split(chr(10), 1)[0]} The project header is in {names['fb']}.scl. *)" \
             if project.header else ""
 
-        def declared(variables):
+        starts = []  # the instance DB's start values: structured initialisers go there, not into
+        #              the declaration (TIA Portal's DB sources give a member's start value in BEGIN)
+
+        def declared(variables, db_starts=None):
             out = []
             for v in variables:
-                view = var_view(v)
-                out.append({**view, "type_text": type_text(v.type),
-                            "initial": None if v.initial is None else local_free(v.initial)})
+                initial = None if v.initial is None else local_free(v.initial)
+                if initial is not None and initial.startswith("(") and db_starts is not None:
+                    db_starts += start_values(v.name, initial)
+                    initial = None
+                out.append({**var_view(v), "type_text": type_text(v.type), "initial": initial})
             return out
 
         files = {}
@@ -188,7 +193,7 @@ class S7(Target):
         if others:
             raise Pn2plcError(f"the s7 target writes the coordination FB only, not {', '.join(others)}")
         program = project.pou(plan.program)
-        var_lists = [{"kind": vl.kind, "constant": vl.constant, "variables": declared(vl.variables)}
+        var_lists = [{"kind": vl.kind, "constant": vl.constant, "variables": declared(vl.variables, starts)}
                      for vl in program.var_lists]
         marked = render("s7/fb.scl.j2", name=names["fb"], var_lists=var_lists, body="\0", header=header)
         first_line = marked[:marked.index("\0")].count("\n") + 1
@@ -196,7 +201,7 @@ class S7(Target):
         files[fb_file] = render("s7/fb.scl.j2", name=names["fb"], var_lists=var_lists, body=program.body.text,
                                 header=header) + "\n"
         files[f"{names['db']}.db"] = render("s7/instance_db.db.j2", name=names["db"], fb=names["fb"],
-                                            header=pointer) + "\n"
+                                            starts=starts, header=pointer) + "\n"
         interval = format_duration(options.dt_ms)
         ob_header = (f"(* Cyclic interrupt OB: set its cyclic time to {interval} (Properties > Cyclic interrupt), "
                      f"the period the program was generated and verified for. It calls {names['db']} once per "
@@ -204,6 +209,44 @@ class S7(Target):
         files[f"{names['ob']}.scl"] = render("s7/cyclic_ob.scl.j2", name=names["ob"], db=names["db"],
                                              header=ob_header) + "\n"
         return {name: text.encode("utf-8") for name, text in files.items()}, fb_file, first_line
+
+
+def start_values(path: str, initial: str) -> list:
+    """``HEA2`` with ``(T_HEAT := 60.0)`` -> ``["HEA2.T_HEAT := 60.0;"]``: a structured initialiser
+    as the member start values of a DB source (nested ones as longer paths). Split with the
+    runtime's lexer at the top-level commas, so strings and nested parentheses stay whole."""
+    from pn2plc.st.lexer import tokenize
+
+    tokens = tokenize(initial)
+    starts = [0]
+    for k, ch in enumerate(initial):
+        if ch == "\n":
+            starts.append(k + 1)
+
+    def offset(t):
+        return len(initial) if t.kind == "EOF" else starts[t.line - 1] + t.col - 1
+
+    if not (tokens[0].value == "(" and tokens[-2].value == ")"):
+        raise Pn2plcError(f"the s7 target cannot write the start value {initial} of {path}")
+    out, k = [], 1
+    while k < len(tokens) - 2:
+        name, assign = tokens[k], tokens[k + 1]
+        if name.kind != "IDENT" or assign.value != ":=":
+            raise Pn2plcError(f"the s7 target cannot write the start value {initial} of {path}")
+        j, depth = k + 2, 0
+        while j < len(tokens) - 2 and not (depth == 0 and tokens[j].value == ","):
+            if tokens[j].value in ("(", "["):
+                depth += 1
+            elif tokens[j].value in (")", "]"):
+                depth -= 1
+            j += 1
+        value = initial[offset(tokens[k + 2]):offset(tokens[j])].strip()
+        member = f"{path}.{initial[offset(name):offset(assign)].strip()}"
+        nested = value.startswith("(") and len(tokens) > k + 4 and tokens[k + 3].kind == "IDENT" \
+            and tokens[k + 4].value == ":="
+        out += start_values(member, value) if nested else [f"{member} := {value};"]
+        k = j + 1
+    return out
 
 
 def local_free(initial: str) -> str:

@@ -293,7 +293,7 @@ def test_generated_cells_deadlock_and_are_reported():
 TWO_OF_THREE = """
 name: two_of_three
 resources:
-  - name: M
+  - name: Press
     kind: discrete
     states: [idle, busy, working]
     initial: [idle]
@@ -317,10 +317,10 @@ tasks:
       - {from: finished, when: give, to: released}
       - {from: released, when: again, to: ready}
     links:
-      - {event: take, resource: M, count: 2, role: acquire, as: acq}
-      - {event: start, resource: M, count: 2, as: run}
-      - {event: end, resource: M, count: 2, as: done}
-      - {event: give, resource: M, count: 2, role: release, as: rel}
+      - {event: take, resource: Press, count: 2, role: acquire, as: acq}
+      - {event: start, resource: Press, count: 2, as: run}
+      - {event: end, resource: Press, count: 2, as: done}
+      - {event: give, resource: Press, count: 2, role: release, as: rel}
   - name: Probe
     phases: [ready, has]
     initial: ready
@@ -329,9 +329,9 @@ tasks:
       - {from: ready, when: take, to: has}
       - {from: has, when: give, to: ready}
     links:
-      - {event: take, resource: M, count: 1, role: acquire, as: acq}
-      - {event: give, resource: M, count: 1, role: release, as: rel}
-instances: {M: [m1, m2, m3], Job: [j1], Probe: [p1]}
+      - {event: take, resource: Press, count: 1, role: acquire, as: acq}
+      - {event: give, resource: Press, count: 1, role: release, as: rel}
+instances: {Press: [m1, m2, m3], Job: [j1], Probe: [p1]}
 """
 
 
@@ -349,7 +349,7 @@ def test_a_service_of_two_of_three_instances_hears_both_completions():
         assert moved == {info[t.name]["hears"][1]} and t.event == f"{moved.pop()}.done"
     heard = {}
     for t in completions:
-        pair = tuple(info[t.name]["resources"]["M"])
+        pair = tuple(info[t.name]["resources"]["Press"])
         heard.setdefault(pair, set()).add(t.event)
     assert heard == {pair: {f"{i}.done" for i in pair} for pair in [("m1", "m2"), ("m1", "m3"), ("m2", "m3")]}
     # after one machine's completion the job waits for the other: reported in the cell's words

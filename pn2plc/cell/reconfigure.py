@@ -118,6 +118,11 @@ def replace_instance(built: BuiltCell, marking: dict, broken: str, replacement: 
     if broken == replacement:
         raise Pn2plcError("the replacement is the broken instance itself")
     check_complete(built, marking, source)
+    for place, tokens in marking.items():
+        hearing = built.unfolding.cell_map["places"].get(place, {}).get("hearing")
+        if tokens and hearing and any(i == broken for _, i in hearing["involved"]):
+            raise Pn2plcError(f"'{place}' is part way through the completion '{hearing['event']}' heard from "
+                              f"several instances, '{broken}' among them: replace it once the completion is heard")
     resource = cell.resource(owner[broken])
     order = {name: k for k, name in enumerate(cell.instances[resource.name])}
     places = built.unfolding.place_of  # (block, key, colour) -> name

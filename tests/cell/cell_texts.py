@@ -237,3 +237,48 @@ tasks:
       - {event: put_c, resource: C, count: 1, role: release, as: free}
 instances: {A: [a1], B: [b1], C: [c1], T1: [t1], T2: [t2], T3: [t3]}
 """
+
+# a service on 2 of 3 machines: its completion is heard from each of the two
+TWO_OF_THREE = """
+name: two_of_three
+resources:
+  - name: Press
+    kind: discrete
+    states: [idle, busy, working]
+    initial: [idle]
+    requests: [acq, run, rel]
+    completions: [done]
+    transitions:
+      - {from: idle, when: acq, to: busy}
+      - {from: busy, when: run, to: working}
+      - {from: working, when: done, to: busy}
+      - {from: busy, when: rel, to: idle}
+tasks:
+  - name: Job
+    phases: [ready, has, running, finished, released]
+    initial: ready
+    requests: [take, start, give]
+    completions: [end]
+    transitions:
+      - {from: ready, when: take, to: has}
+      - {from: has, when: start, to: running}
+      - {from: running, when: end, to: finished}
+      - {from: finished, when: give, to: released}
+      - {from: released, when: again, to: ready}
+    links:
+      - {event: take, resource: Press, count: 2, role: acquire, as: acq}
+      - {event: start, resource: Press, count: 2, as: run}
+      - {event: end, resource: Press, count: 2, as: done}
+      - {event: give, resource: Press, count: 2, role: release, as: rel}
+  - name: Probe
+    phases: [ready, has]
+    initial: ready
+    requests: [take, give]
+    transitions:
+      - {from: ready, when: take, to: has}
+      - {from: has, when: give, to: ready}
+    links:
+      - {event: take, resource: Press, count: 1, role: acquire, as: acq}
+      - {event: give, resource: Press, count: 1, role: release, as: rel}
+instances: {Press: [m1, m2, m3], Job: [j1], Probe: [p1]}
+"""

@@ -24,6 +24,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
+from cell.cell_texts import TWO_OF_THREE
 from pn2plc.analysis.reachability import explore
 from pn2plc.cell import parse_cell_yaml
 from pn2plc.cell.build import build_cell
@@ -290,49 +291,6 @@ def test_generated_cells_deadlock_and_are_reported():
     assert report.deadlocks[0].circular_wait
 
 
-TWO_OF_THREE = """
-name: two_of_three
-resources:
-  - name: Press
-    kind: discrete
-    states: [idle, busy, working]
-    initial: [idle]
-    requests: [acq, run, rel]
-    completions: [done]
-    transitions:
-      - {from: idle, when: acq, to: busy}
-      - {from: busy, when: run, to: working}
-      - {from: working, when: done, to: busy}
-      - {from: busy, when: rel, to: idle}
-tasks:
-  - name: Job
-    phases: [ready, has, running, finished, released]
-    initial: ready
-    requests: [take, start, give]
-    completions: [end]
-    transitions:
-      - {from: ready, when: take, to: has}
-      - {from: has, when: start, to: running}
-      - {from: running, when: end, to: finished}
-      - {from: finished, when: give, to: released}
-      - {from: released, when: again, to: ready}
-    links:
-      - {event: take, resource: Press, count: 2, role: acquire, as: acq}
-      - {event: start, resource: Press, count: 2, as: run}
-      - {event: end, resource: Press, count: 2, as: done}
-      - {event: give, resource: Press, count: 2, role: release, as: rel}
-  - name: Probe
-    phases: [ready, has]
-    initial: ready
-    requests: [take, give]
-    transitions:
-      - {from: ready, when: take, to: has}
-      - {from: has, when: give, to: ready}
-    links:
-      - {event: take, resource: Press, count: 1, role: acquire, as: acq}
-      - {event: give, resource: Press, count: 1, role: release, as: rel}
-instances: {Press: [m1, m2, m3], Job: [j1], Probe: [p1]}
-"""
 
 
 def test_a_service_of_two_of_three_instances_hears_both_completions():

@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from cell.cell_texts import EXAMPLES
+from cell.cell_texts import EXAMPLES, TWO_OF_THREE
 from pn2plc.analysis.reachability import explore
 from pn2plc.cell import parse_cell_yaml
 from pn2plc.cell.build import build_cell
@@ -127,3 +127,18 @@ def test_a_marking_without_the_replacements_places_is_incomplete(tmp_path, capsy
     err = capsys.readouterr().err
     assert f"{marking}: incomplete marking: Watcher.wtc2.idle, Watcher.wtc2.stopped" in err
     assert "not free" not in err and "Traceback" not in err and not out.exists()
+
+
+def test_no_replacement_part_way_through_a_completion_of_several_instances():
+    """A job that has heard m1's completion and waits for m2's: neither may be swapped then (the waiting
+    place says whom it has heard); a machine it does not involve may."""
+    built = build_cell(parse_cell_yaml(TWO_OF_THREE, "two.yaml"))
+    marking = {p: 0 for p in built.net.place_names}
+    marking.update({"Job.j1.running.end.heard_m1.m1&m2": 1, "Press.m1.busy": 1, "Press.m2.working": 1,
+                    "Press.m3.idle": 1, "Probe.p1.ready": 1})
+    for broken in ("m1", "m2"):
+        with pytest.raises(Pn2plcError, match="part way through the completion 'end'"):
+            replace_instance(built, marking, broken, "m3", check_reachable=False)
+    marking.update({"Press.m3.idle": 0, "Press.m3.busy": 1, "Probe.p1.ready": 0, "Probe.p1.has.m3": 1})
+    with pytest.raises(Pn2plcError, match="not free"):  # m3 is the probe's: refused for that reason only
+        replace_instance(built, marking, "m3", "m1", check_reachable=False)

@@ -269,3 +269,15 @@ def test_verify_command_line(tmp_path, capsys):
     assert sorted(p.name for p in out.iterdir()) == sorted(mapping["files"] + ["mapping.json", "silos.report.txt"])
     assert main(["verify", str(tmp_path / "net.yaml"), "--target", "s7", "--artefact", str(out), "--runs", "2",
                  "--scans", "60"]) == 0
+
+
+def test_block_names_over_the_limit_are_a_warning():
+    from pn2plc.codegen.names import too_long
+
+    long_name = "N" * 112  # the program N..._COORDINATION fits 125, its _CYCLE OB and _DB do not
+    net = PetriNet(long_name, [Place("a", 1), Place("b")], [Transition("t", pre={"a": 1}, post={"b": 1})])
+    project = generate(net, target="s7", style="flat")
+    program = project.mapping["program"]
+    assert not too_long([program], 125)
+    said = "\n".join(project.warnings)
+    assert f"block name {program}_DB is longer than 125" in said and f"{program}_CYCLE" in said

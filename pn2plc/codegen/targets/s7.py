@@ -25,6 +25,8 @@ on it. The service FB types are external: the program's header lists them; TIA P
 from __future__ import annotations
 
 from pn2plc.codegen.targets.base import Target, register
+from functools import lru_cache
+
 from pn2plc.codegen.printer import StPrinter
 from pn2plc.errors import Pn2plcError
 
@@ -40,6 +42,7 @@ SCL_WORDS = ("BEGIN", "REGION", "END_REGION", "ORGANIZATION_BLOCK", "END_ORGANIZ
              "NAME", "VARIANT", "DB_ANY")
 
 
+@lru_cache(maxsize=1 << 16)  # a scan repeats its targets and conditions for every transition
 def local_references(text: str) -> str:
     """``text`` (ST) with ``#`` before every name of a local: every identifier that is not a
     member (after ``.``) and not a called function (before ``(``). Found with the runtime's
@@ -150,6 +153,13 @@ class S7(Target):
             if names[role].upper() in taken:
                 raise Pn2plcError(f"the s7 target names its {'instance DB' if role == 'db' else 'cyclic OB'} "
                                   f"{names[role]}, which is an FB type of the net: rename the FB type")
+
+    @classmethod
+    def warnings(cls, plan) -> tuple:
+        """The block names the target adds are held to the identifier limit too."""
+        return tuple(f"block name {name} is longer than {cls.identifier_limit} characters, the limit TIA Portal "
+                     f"documents" for role, name in cls.names(plan).items()
+                     if role != "fb" and len(name) > cls.identifier_limit)
 
     @classmethod
     def mapping_extra(cls, plan, options) -> dict:

@@ -103,9 +103,15 @@ def mask(text: str, file: str) -> str:
             i = n if j < 0 else j
             continue
         if text.startswith("(*", i) or text.startswith("/*", i):
-            closer = "*)" if ch == "(" else "*/"
-            j = text.find(closer, i + 2)
-            j = n if j < 0 else j + 2          # the lexer reports an unterminated comment
+            opener, closer = text[i:i + 2], ("*)" if ch == "(" else "*/")
+            j, depth = i + 2, 1                # nested, as the lexer reads them
+            while j < n and depth:
+                if text.startswith(closer, j):
+                    depth, j = depth - 1, j + 2
+                elif text.startswith(opener, j):
+                    depth, j = depth + 1, j + 2
+                else:
+                    j += 1                     # the lexer reports an unterminated comment
             line += text.count("\n", i, j)
             if "\n" in text[i:j]:
                 line_start = text.rfind("\n", i, j) + 1
@@ -114,8 +120,10 @@ def mask(text: str, file: str) -> str:
             continue
         if ch in "{'\"":
             closer = "}" if ch == "{" else ch
-            j = text.find(closer, i + 1)
-            j = n if j < 0 else j + 1          # the lexer reports what is not closed
+            j = i + 1
+            while j < n and text[j] != closer:
+                j += 2 if text[j] == "$" and ch != "{" else 1   # $' inside a string
+            j = min(j + 1, n)                  # the lexer reports what is not closed
             if ch == "{":
                 line += text.count("\n", i, j)
                 if "\n" in text[i:j]:

@@ -421,3 +421,13 @@ END_ORGANIZATION_BLOCK
         load_project_text('DATA_BLOCK "D"\n   VAR\n      a : Array[1..2] of Int;\n   END_VAR\nBEGIN\n'
                           '   a[1] := 5;\nEND_DATA_BLOCK\n', "bad.db")
     assert (caught.value.line, caught.value.column) == (6, 4)
+
+
+def test_mask_reads_escapes_and_nested_comments_as_the_lexer_does():
+    text = ("FUNCTION_BLOCK \"F\"\nVERSION : 0.1\n   VAR\n      s : String;\n   END_VAR\nBEGIN\n"
+            "   #s := 'it$'s';\n   (* (* nested *) REGION not one *)\n   REGION real\n   #s := 'a';\n"
+            "   END_REGION\nEND_FUNCTION_BLOCK\n")
+    masked = mask(text, "m.scl")
+    assert "REGION not one" in masked and "REGION real" not in masked and "'it$'s'" in masked
+    pou = load_project_text(text, "m.scl").pous["F"]
+    assert len(pou.body.stmts) == 2

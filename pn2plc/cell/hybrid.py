@@ -4,6 +4,8 @@ In mode i the continuous state follows dx/dt = A x + b with b = B u constant
 (section 4.2.1, figure 4.4). The flow is exact: with the augmented matrix
 M = [[A, b], [0, 0]], (x(t), 1) = expm(M t) (x(0), 1), so a mode is integrated
 from one discrete event to the next in one step, not by small fixed steps.
+When M is nilpotent (the constant-velocity and constant-acceleration modes of
+the arms) expm(M t) is the finite sum of (M t)^k / k!, used as such.
 
 A continuous condition (``x1 >= posDec``, ``x2 = vDes``) is a linear form
 g(x) = c.x - level compared with zero. Its event is the instant the condition
@@ -31,6 +33,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from scipy.linalg import expm
@@ -68,7 +71,24 @@ class LinearMode:
         M[:n, n] = self.b
         return M
 
+    @cached_property
+    def _series(self):
+        """[M^k / k!] when M is nilpotent (A is, as for the constant-acceleration modes), else None.
+
+        Then expm(M t) is the finite sum of M^k t^k / k!: the closed form, exact, and without
+        the cost of a Pade approximant per instant."""
+        M = self.augmented
+        terms, power = [np.eye(len(M))], np.eye(len(M))
+        for k in range(1, len(M) + 1):
+            power = power @ M
+            if not power.any():
+                return terms
+            terms.append(power / math.factorial(k))
+        return None
+
     def propagator(self, t: float) -> np.ndarray:
+        if self._series is not None:
+            return sum(term * t ** k for k, term in enumerate(self._series))
         return expm(self.augmented * t)
 
     def state_at(self, x0, t: float) -> np.ndarray:

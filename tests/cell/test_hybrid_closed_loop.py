@@ -11,7 +11,10 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from pn2plc.analysis.invariants import p_invariants
 from pn2plc.cell.build import build_cell
@@ -144,16 +147,21 @@ def test_the_discrete_trace_is_the_reference_engines_with_the_events_replayed_as
     assert sum(sum(row.values()) for row in result.inputs) == len(result.plant.presented)
 
 
-def test_a_wrong_table_shows_as_faults_the_program_did_not_expect(tmp_path):
-    """The arm's own table halts at the danger limit even without the human; the program's net still has the
-    test: the event it receives finds no enabled transition."""
+def test_an_event_the_program_cannot_take_is_a_fault(tmp_path):
+    """With the Human declared after the Worker, the program takes the arm's resumption before the Human's
+    leaving in the scan where both arrive: the arm's event finds the Human still inside, a fault (which is
+    why the example declares the Human first)."""
     text = HUMAN_CELL.read_text()
-    built, expected = run_human_cell(seconds=8.0, record=False)
-    assert expected.summary["faults"] == 0
-    scenario = HUMAN_SCENARIO.read_text().replace("entered: 3.0", "entered: 30.0")
-    _, late = run_human_cell(seconds=8.0, record=False, cell_text=text, scenario_text=scenario, tmp_path=tmp_path)
-    assert late.summary["faults"] == 0  # the human is not in yet: the arm does not halt
-    assert "human_near" not in [e["event"] for e in late.plant.instances["wrk1"].log]
+    human = text[text.index("  - name: Human"):text.index("  - name: Worker")]
+    reordered = text.replace(human, "").replace("tasks:\n", human + "tasks:\n")
+    _, result = run_human_cell(seconds=14.0, record=False, cell_text=reordered, tmp_path=tmp_path,
+                               scenario_text=HUMAN_SCENARIO.read_text())
+    left_heard = round(next_scan(next_scan(ENTER) + WORK) + LEAVE + DT, 3)
+    # and from then on the program believes the arm halted: its next event is unexpected too
+    assert result.summary["faults_at"] == [{"t": left_heard, "signal": "wrk1.at_rest"},
+                                           {"t": round(left_heard + V / A, 3), "signal": "wrk1.go_const"}]
+    assert result.summary["faults"] == 2
+    assert result.summary["fault_flags"] >= result.summary["faults"]
 
 
 def test_several_instances_of_the_arm_move_at_once(tmp_path):
@@ -270,3 +278,54 @@ def test_the_arm_returns_home_by_the_mirrored_profile(human_run):
     brake = next(e for e in arm.log if e["event"] == "back_deceleration_position")
     assert brake["x"][0] == pytest.approx(V * V / (2 * A), abs=1e-9)
     assert home["states"] == ["idle", "stopped"] and home["x"] == pytest.approx([0.0, 0.0], abs=1e-9)
+
+
+_BUILT = {}
+
+
+def built_human_cell():
+    if "cell" not in _BUILT:
+        _BUILT["cell"] = build_cell(read_cell_yaml(HUMAN_CELL))
+    return _BUILT["cell"]
+
+
+@settings(max_examples=4)
+@given(a=st.sampled_from([0.2, 0.25, 0.5, 1.0]), v=st.sampled_from([0.3, 0.5, 0.8]),
+       dest=st.floats(min_value=0.5, max_value=5.0).map(lambda d: round(d, 2)),
+       danger=st.floats(min_value=0.2, max_value=4.0).map(lambda d: round(d, 2)),
+       enter=st.floats(min_value=0.0, max_value=6.0).map(lambda d: round(d, 3)),
+       work=st.floats(min_value=0.0, max_value=6.0).map(lambda d: round(d, 3)))
+def test_random_scenarios_keep_invariants_order_continuity_and_the_reference_trace(a, v, dest, danger, enter, work):
+    from pn2plc.sim.cell_plant import Scenario
+
+    built = built_human_cell()
+    scenario = Scenario()
+    scenario.sections["parameters"]["Worker"] = {"HomePos": 0.0, "vDes": v, "vBack": -v, "vmax": v, "a": a,
+                                                 "dangerPos": danger}
+    scenario.sections["requests"]["Worker"] = {"go_to_pos": [{"destPos": dest}], "release_request": [{"homePos": 0}]}
+    scenario.sections["durations"]["Human"] = {"entered": enter, "work_done": work, "left": 1.0}
+    result = run_cell(built, built.net, scenario, seconds=15.0, dt_ms=10, record=True)
+    net = built.net
+    invariants = p_invariants(net)
+    index = {p.name: i for i, p in enumerate(net.places)}
+    for y in invariants.vectors:
+        total = sum(w * net.m0[index[name]] for name, w in y.items())
+        assert all(sum(w * m[index[name]] for name, w in y.items()) == total for m in result.markings)
+    for instance in result.plant.instances.values():
+        times = [e["t"] for e in instance.log]
+        assert times == sorted(times)
+        for (s0, e0, x0, mode, _), (s1, _, x1, _, _) in zip(instance.segments, instance.segments[1:]):
+            assert e0 == pytest.approx(s1, abs=1e-12)
+            end = x0 if mode is None else mode.state_at(x0, e0 - s0)
+            assert np.allclose(end, x1, atol=1e-9)  # the continuous state does not jump at an event
+        if instance.variables:
+            assert instance.x[0] >= -1e-9 and instance.x[0] <= max(dest, danger + v * v / (2 * a)) + 1e-6
+    presented = [shown for _, shown, *_ in result.plant.presented]
+    assert presented == sorted(presented)
+    engine = ReferenceEngine(net, dt_ms=10)
+    columns = TraceColumns.for_net(net)
+    replayed = []
+    for row in result.inputs:
+        record = engine.scan(row)
+        replayed.append((record.scan, record.marking, record.requests, record.faults))
+    assert trace_text(columns, [(k, *t) for k, t in enumerate(result.traces)]) == trace_text(columns, replayed)

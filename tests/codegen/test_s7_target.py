@@ -56,11 +56,14 @@ def timed_net() -> PetriNet:
 
 # --- a reader of SCL external sources, this test's own -----------------------------------------
 
-TOKEN = re.compile(r"""(?P<string>'(?:\$.|[^'$])*')|(?P<comment>\(\*.*?\*\)|//[^\n]*)|(?P<quoted>"[^"]*")"""
-                   r"""|(?P<typed>[A-Za-z_]\w*\#[\w.:#+-]+)|(?P<hash>\#)?(?P<name>[A-Za-z_]\w*)|(?P<op>\S)""", re.S)
+TOKEN = re.compile(r"""(?P<comment>\(\*.*?\*\)|//[^\n]*|^[ \t]*REGION\b[^\n]*)|(?P<string>'(?:\$.|[^'$])*')"""
+                   r"""|(?P<quoted>"[^"]*")"""
+                   r"""|(?P<typed>[A-Za-z_]\w*\#[\w.:#+-]+)|(?P<hash>\#)?(?P<name>[A-Za-z_]\w*)"""
+                   r"""|(?P<op>:=|=>|\S)""", re.S | re.M)
 BLOCK = re.compile(r'^(FUNCTION_BLOCK|DATA_BLOCK|ORGANIZATION_BLOCK|TYPE) "(\w+)"\n(.*?)^END_\1$', re.M | re.S)
-SECTION = re.compile(r"^   (VAR_INPUT|VAR_OUTPUT|VAR_IN_OUT|VAR_TEMP|VAR)( CONSTANT)?\n(.*?)^   END_VAR$", re.M | re.S)
-DECLARATION = re.compile(r"^      (\w+) : ([^;:=]+?)(?: := [^;]+)?;", re.M)
+SECTION = re.compile(r"^   (VAR_INPUT|VAR_OUTPUT|VAR_IN_OUT|VAR_TEMP|VAR)( CONSTANT)? *\n(.*?)^   END_VAR$", re.M | re.S)
+# a declaration at the section's indentation; TIA Portal's exports add attributes after the name
+DECLARATION = re.compile(r'^      "?(\w+)"?(?: \{[^}]*\})? : ([^;:=]+?)(?: := [^;]+)?;', re.M)
 
 
 def read_blocks(text: str) -> dict:
@@ -77,16 +80,18 @@ def fb_layout(body: str) -> dict:
 
 
 def bare_locals(statements: str, local_names: set) -> list:
-    """Names of locals written without ``#`` in the statements (not after '.', not a function)."""
-    found, previous = [], None
-    for m in TOKEN.finditer(statements):
-        kind = m.lastgroup
-        if kind in ("string", "comment"):
+    """Names of locals written without ``#`` in the statements (not after '.', not a parameter
+    name of a call, ``pin :=`` / ``pin =>``)."""
+    tokens = [m for m in TOKEN.finditer(statements) if m.lastgroup not in ("string", "comment")]
+    found = []
+    for k, m in enumerate(tokens):
+        if m.lastgroup != "name" or m.group("hash") is not None or m.group("name").upper() not in local_names:
             continue
-        if kind == "name" and m.group("hash") is None and m.group("name").upper() in local_names \
-                and previous != ".":
-            found.append(m.group("name"))
-        previous = m.group("op") if kind == "op" else kind
+        before = tokens[k - 1].group(0) if k else ""
+        after = tokens[k + 1].group(0) if k + 1 < len(tokens) else ""
+        if before == "." or (after in (":=", "=>") and before in ("(", ",")):
+            continue
+        found.append(m.group("name"))
     return found
 
 
@@ -100,8 +105,25 @@ def test_the_reader_can_fail():
                        "\nBEGIN\nA := 'A' = (* A *) #B.A;\n")
     assert layout["sections"] == [("VAR", {"A": "BOOL"})]
     assert bare_locals(layout["statements"], {"A", "B"}) == ["A"]
+    assert bare_locals("#F(A := 1, B => #A);\nA := 2;\n", {"A", "B"}) == ["A"]
     with pytest.raises(AssertionError):
         fb_layout("VERSION : 0.1\n   VAR\n   END_VAR\n#A := 1;\n")
+
+
+REAL_FBS = ["tia-portal-mcp/AnalogInput.scl", "tia-portal-mcp/DamperDigital.scl", "tia-portal-mcp/nStageHeater.scl",
+            "SCL-UnitTesting/UnitTest.scl"]
+
+
+@pytest.mark.parametrize("name", REAL_FBS)
+def test_the_reader_describes_real_tia_portal_exports(name):
+    """The rules the emitted FB is held to hold for FBs TIA Portal wrote: the attribute and
+    VERSION lines, the sections, BEGIN, and no local without its ``#``."""
+    text = (ROOT / "tests" / "data" / "scl" / name).read_text(encoding="utf-8-sig")
+    ((kind, body),) = read_blocks(text.split("\nEND_TYPE\n")[-1]).values()
+    assert kind == "FUNCTION_BLOCK"
+    layout = fb_layout(body)
+    local_names = {n.upper() for _, decls in layout["sections"] for n in decls}
+    assert local_names and bare_locals(layout["statements"], local_names) == []
 
 
 @pytest.mark.parametrize("make", [reference_net, hostile_names_net, timed_net])

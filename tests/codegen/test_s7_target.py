@@ -303,3 +303,18 @@ def test_block_names_over_the_limit_are_a_warning():
     assert not too_long([program], 125)
     said = "\n".join(project.warnings)
     assert f"block name {program}_DB is longer than 125" in said and f"{program}_CYCLE" in said
+
+
+def test_scl_words_are_never_generated_names():
+    net = PetriNet("n", [Place("BEGIN", 1), Place("region"), Place("Version")],
+                   [Transition("GOTO", pre={"BEGIN": 1}, post={"region": 1}, guard="TITLE"),
+                    Transition("network", pre={"region": 1}, post={"Version": 1})])
+    project, files = s7_files(net)
+    layout = fb_layout(read_blocks(files["N_COORDINATION.scl"])["N_COORDINATION"][1])
+    names = {n.upper() for _, decls in layout["sections"] for n in decls}
+    udts = " ".join(text for name, text in files.items() if name.endswith(".udt"))
+    members = {m.upper() for m in re.findall(r"^      (\w+) :", udts, re.M)}
+    from pn2plc.codegen.targets.s7 import SCL_WORDS
+
+    assert not (names | members) & set(SCL_WORDS)
+    assert compare(net, project, [{"TITLE": True}] * 3) is None

@@ -35,11 +35,14 @@ STANDARD_FB_TYPES = {"TON": "TON_TIME", "TOF": "TOF_TIME", "TP": "TP_TIME", "CTU
                      "CTUD": "CTUD_INT", "R_TRIG": "R_TRIG", "F_TRIG": "F_TRIG", "RS": "RS", "SR": "SR"}
 ELEMENTARY = frozenset("BOOL BYTE WORD DWORD LWORD SINT INT DINT LINT USINT UINT UDINT ULINT REAL LREAL TIME LTIME "
                        "DATE TIME_OF_DAY TOD DATE_AND_TIME DT LDT DTL STRING WSTRING CHAR WCHAR".split())
-# SCL's block syntax words that IEC 61131-3 does not reserve (TIA Portal's external sources use
-# them as keywords): no generated name may take one.
+# SCL's words that IEC 61131-3 does not reserve: the block syntax of TIA Portal's external sources
+# (BEGIN, REGION, the block properties), S7-SCL's declaration sections (CONST, LABEL) and the
+# S7 data types that name no IEC type. TIA Portal publishes no list of reserved words that pn2plc
+# could cite; these are the words its sources use as keywords. No generated name takes one.
 SCL_WORDS = ("BEGIN", "REGION", "END_REGION", "ORGANIZATION_BLOCK", "END_ORGANIZATION_BLOCK", "DATA_BLOCK",
-             "END_DATA_BLOCK", "GOTO", "TITLE", "VERSION", "AUTHOR", "FAMILY", "KNOW_HOW_PROTECT", "VOID",
-             "NAME", "VARIANT", "DB_ANY")
+             "END_DATA_BLOCK", "GOTO", "TITLE", "VERSION", "AUTHOR", "FAMILY", "NAME", "KNOW_HOW_PROTECT",
+             "CODE_VERSION1", "UNLINKED", "NETWORK", "CONST", "END_CONST", "LABEL", "END_LABEL", "VOID", "VARIANT",
+             "DB_ANY", "DTL", "NIL")
 
 
 @lru_cache(maxsize=1 << 16)  # a scan repeats its targets and conditions for every transition

@@ -148,6 +148,9 @@ def _band_row(svg, y, label, row, colors, px, kind: str = "state") -> None:
                                width=_num(max(0.5, px(stop) - px(start))), height=str(ROW - 6), fill=colors[state])
         bar.set("class", kind)
         etree.SubElement(bar, "title").text = f"{state} {_num(start)}-{_num(stop)} s"
+        if px(stop) - px(start) > 6 * len(state) + 6:  # named in the bar where it fits
+            etree.SubElement(svg, "text", x=_num(px(start) + 3), y=_num(y + ROW * 0.68), fill="white",
+                             **{"font-size": "9"}).text = state
 
 
 def _legend(svg, y, colors) -> None:

@@ -168,3 +168,14 @@ def test_bad_runs_are_refused_with_a_clear_error():
     cell = read_cell_yaml(EXAMPLES / "assembling_cell.yaml")
     with pytest.raises(Pn2plcError, match="'Human' is not hybrid"):
         HybridResource(cell.resource("Human"), "hmn1", {})
+
+
+@pytest.mark.parametrize("A, B, u", [([[0, 1], [0, 0]], [[0], [1]], 0.25), ([[0, 1], [0, 0]], [[0], [0]], 0),
+                                     ([[0, 1, 0], [0, 0, 1], [0, 0, 0]], [[0], [0], [1]], -2.0)])
+def test_a_nilpotent_mode_uses_the_finite_series_and_it_is_scipys_expm(A, B, u):
+    from scipy.linalg import expm
+
+    mode = LinearMode.of("m", A, B, u)
+    assert mode._series is not None
+    for t in (0.0, 0.01, 1.5, 40.0):
+        assert np.allclose(mode.propagator(t), expm(mode.augmented * t), rtol=1e-12, atol=1e-12)

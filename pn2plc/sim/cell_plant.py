@@ -486,6 +486,8 @@ def simulate_cell_file(net_path, cell_path, *, seconds: float, scenario_path=Non
 
         write_cell_svg(result, plot, title=f"{cell.name}: resources and tasks over time")
     summary = Summary(result.summary)
+    if scenario_path:
+        summary["notes"] = {"file": Path(scenario_path).name}
     summary.plant_keys = ("resources", "event_delay_max_s") + (("deadlock_description",)
                                                                 if "deadlock_description" in summary else ())
     return summary

@@ -329,3 +329,12 @@ def test_random_scenarios_keep_invariants_order_continuity_and_the_reference_tra
         record = engine.scan(row)
         replayed.append((record.scan, record.marking, record.requests, record.faults))
     assert trace_text(columns, [(k, *t) for k, t in enumerate(result.traces)]) == trace_text(columns, replayed)
+
+
+def test_the_examples_picture_is_what_the_command_draws(tmp_path):
+    """The figure in examples/robotic_cell/README.md is a run of the commands it shows."""
+    from pn2plc.cell.hybrid_timeline import cell_svg_bytes
+
+    built, result = run_human_cell(seconds=40.0, record=False)
+    fresh = cell_svg_bytes(result, title="human_cell: resources and tasks over time")
+    assert fresh == (EXAMPLES / "human_cell.svg").read_bytes()

@@ -15,10 +15,13 @@ from pn2plc.st.twincat import is_twincat_file, load_twincat_bytes
 
 
 def load_project_text(text: str, name: str = "<text>") -> A.Project:
-    """Parse ST source (or PLCopen XML, recognised by its first element) held in a string."""
+    """Parse ST source (or PLCopen XML, recognised by its first element; a TwinCAT object or SCL
+    source, recognised by the suffix of ``name``) held in a string."""
     stripped = text.lstrip("\ufeff \t\r\n")
     if is_scl_file(name):
         return load_scl_text(text, name)
+    if is_twincat_file(name):
+        return load_twincat_bytes(text.encode("utf-8"), name)
     if stripped.startswith("<"):
         from pn2plc.st.plcopen import load_plcopen_bytes
         return load_plcopen_bytes(text.encode("utf-8"), name)

@@ -55,7 +55,7 @@ def test_the_folder_checks_as_one_project_and_names_the_known_gap(capsys):
     assert sorted(report.files) == sorted(OBJECTS)
     statuses = {p.name: p.status for p in report.pous}
     assert statuses.pop("FB_TCUNITRUNNER") == "error"
-    assert set(statuses.values()) == {"ok"} and len(statuses) == 4  # 3 POUs and the interface
+    assert set(statuses.values()) == {"ok"} and len(statuses) == 5  # 4 POUs and the interface
     assert [str(e) for e in report.errors] == [
         "tcunit_FB_TcUnitRunner.TcPOU: POU FB_TCUNITRUNNER, line 16, col 49: FB_init arguments (an instance "
         "declared as fb : FB(value)) are not supported here: set the instance's inputs by name, fb : FB(a := value)"]
@@ -180,6 +180,17 @@ def test_a_twincat_folder_runs_as_the_same_code_written_as_st(tmp_path):
         assert twincat.read("lamp") == text.read("lamp") == inputs["button"]
         seen.append(twincat.read("seen"))
     assert seen == [2, 4, 0] * 3  # the body, the property and the method all ran
+
+
+def test_a_twincat_object_held_in_a_string_is_read_by_its_name():
+    """load_project_text (the closed loop's way of loading emitted files) tells a TwinCAT object
+    from PLCopen XML by the suffix of its name."""
+    counter = load_project_text(TWINCAT_COUNTER, "FB_Counter.TcPOU")
+    main_pou = load_project_text(TWINCAT_MAIN, "MAIN.TcPOU")
+    assert set(counter.pous) == {"FB_COUNTER"} and set(main_pou.pous) == {"MAIN"}
+    assert {m.name for m in counter.pous["FB_COUNTER"].methods} == {"RESET"}
+    with pytest.raises(StError, match="not a PLCopen project"):
+        load_project_text(TWINCAT_MAIN, "MAIN.xml")
 
 
 def test_a_graphical_body_is_not_executable_and_the_rest_of_the_folder_is_still_checked(tmp_path):

@@ -33,6 +33,7 @@ class Target:
     service_form: ClassVar[str | None] = "st"  # body form of shipped service FBs: sfc | st; None: the
     #                                            service library needs OOP, its FB types stay external
     container: ClassVar[str] = "st-files"  # xml | st-files (one per POU) | st-file (one for the project)
+    #                                        | tc-objects (one TwinCAT object file per POU, interface, type)
     identifier_limit: ClassVar[int | None] = None  # longest identifier the target's tools document
     configuration: ClassVar[bool] = False  # the output carries a CONFIGURATION/RESOURCE/TASK
     reserved: ClassVar[tuple] = ()  # project-scope names the output declares besides the POUs

@@ -25,8 +25,8 @@ from pn2plc.codegen.targets.base import Target, register
 
 NAMESPACE = uuid.UUID("5344b1f4-4ea1-4ed9-bfad-321fb8036c6e")  # fixed for good: it makes the ids
 OBJECT_VERSION = "1.1.0.1"  # TcPlcObject/@Version, the file format of every TwinCAT 3.1 build
-# TcPlcObject/@ProductVersion: the TwinCAT build that last saved the file (3.1.4024 is the oldest build
-# that writes the attribute; TwinCAT reads files of that build and later without converting them).
+# TcPlcObject/@ProductVersion: the TwinCAT build that last saved the file. TwinCAT does not need it
+# (TcUnit's sources dropped it, tests/data/twincat/SOURCES.md); 3.1.4024 is the build most projects use.
 PRODUCT_VERSION = "3.1.4024.0"
 BOM = b"\xef\xbb\xbf"
 SUFFIX = {"POU": ".TcPOU", "Itf": ".TcIO", "DUT": ".TcDUT"}
@@ -71,15 +71,15 @@ def object_views(project) -> list:
     """The project's objects in project order: data types, interfaces, POUs."""
     from pn2plc.codegen.render import datatype_view, interface_view, plain_text
 
+    pointer = _header_pointer(project)
     views = [{"tag": "DUT", "name": dt.name, "id": guid(project.name, dt.name),
-              "declaration": cdata(_with_header(project.header, plain_text("datatype", datatype_view(dt)))),
+              "declaration": cdata(_with_header(pointer, plain_text("datatype", datatype_view(dt)))),
               "body": None, "members": []} for dt in project.data_types]
     for itf in project.interfaces:
         members = [_method(project.name, itf.name, m) for m in itf.methods]
         members += [_property(project.name, itf.name, pr) for pr in itf.properties]
         views.append({"tag": "Itf", "name": itf.name, "id": guid(project.name, itf.name),
-                      "declaration": cdata(_with_header(project.header,
-                                                        plain_text("interface", interface_view(itf)))),
+                      "declaration": cdata(_with_header(pointer, plain_text("interface", interface_view(itf)))),
                       "body": None, "members": _sorted(members)})
     views += [pou_object(project, pou) for pou in project.pous]
     return views
@@ -91,8 +91,8 @@ def pou_object(project, pou, body: str | None = None) -> dict:
     from pn2plc.codegen.sfc_lower import lower_sfc
 
     pou = lower_sfc(pou)  # an SFC body as its ST translation (other POUs as they are)
-    # A POU that carries the project header as its own comment does not repeat it.
-    header = "" if pou.comment == project.header else project.header
+    # The POU that carries the project header as its comment says it; the others point to it.
+    header = "" if pou.comment == project.header else _header_pointer(project)
     members = [_method(project.name, pou.name, m) for m in pou.methods]
     members += [_property(project.name, pou.name, pr) for pr in pou.properties]
     members += [{"tag": "Action", "name": a.name, "id": guid(project.name, pou.name, a.name),
@@ -129,7 +129,24 @@ def _sorted(members: list) -> list:
     return sorted(members, key=lambda m: (m["name"].upper(), m["name"]))
 
 
-def _with_header(header: str, text: str) -> str:
-    from pn2plc.codegen.emit_st import header_block
+def _header_pointer(project) -> str:
+    """The one-line comment an object other than the header's own starts with (as on the st
+    target: the header is said once, in the coordination program's declaration)."""
+    from pn2plc.codegen.emit_st import header_pointer
 
-    return f"{header_block(header)}\n{text}" if header else text
+    for pou in project.pous:
+        if project.header and pou.comment == project.header:
+            return header_pointer(project.header, pou.name + SUFFIX["POU"])
+    return header_pointer(project.header, _first_object(project))
+
+
+def _first_object(project) -> str:
+    """The file of the first object (the header's home when no POU carries it)."""
+    for tag, units in (("DUT", project.data_types), ("Itf", project.interfaces), ("POU", project.pous)):
+        if units:
+            return units[0].name + SUFFIX[tag]
+    return ""
+
+
+def _with_header(header: str, text: str) -> str:
+    return f"{header}\n{text}" if header else text

@@ -253,7 +253,7 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
     inst_names: dict[str, str] = {original: namer.unique(original, "FB") for original in instances_spec}
     # project-scope names an FB's pin may not take (ed. 2 compilers such as matiec refuse SILO : SILO)
     scope_names = frozenset(name.upper() for name in (*fb_types, prog, *LIBRARY_NAMES, *target.reserved))
-    bound_types: dict[tuple, tuple] = {}  # (FB type, VAR_IN_OUT pin) -> (instance, bound instance, its type)
+    bound_types: dict[tuple, tuple] = {}  # (FB type, VAR_IN_OUT pin) -> (instance, bound instance, its type, key)
 
     n_t = len(net.transitions)
 
@@ -427,6 +427,9 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
             external=lib is None and not standard, literals=literals, standard=standard, holds=holds,
             releases=list(read_pins.get(original, {}).values()) if standard else []))
 
+    if in_out:
+        _check_in_outs_passed(instances, bound_types)
+
     mtype, limit, guard = marking_type_for(net, bounds)
 
     phases = {"U": list(net.indices_of_kind(UNCONTROLLABLE)), "T": list(net.indices_of_kind(TIMED)),
@@ -479,13 +482,26 @@ def _check_one_bound_type(bound_types: dict, target, fb_type: str, pin: str, ori
                           value_type: str, key: str) -> None:
     """A VAR_IN_OUT has one type: instances of one FB type bind its pin to instances of one type,
     unless the target has EXTENDS (a derived instance passes for its base there)."""
-    first = bound_types.setdefault((fb_type.upper(), pin.upper()), (original, value, value_type))
+    first = bound_types.setdefault((fb_type.upper(), pin.upper()), (original, value, value_type, key))
     if target.oop or first[2].upper() == value_type.upper():
         return
     raise ModelError(f"'{key}: {value}': the {target.name} target passes the bound instance as VAR_IN_OUT "
                      f"{pin} of {fb_type}, which has one type, but {first[0]} binds it to {first[1]} "
                      f"({first[2]}) and {original} to {value} ({value_type}) and the target has no EXTENDS: "
                      f"give the bound instances one FB type", element=f"instance '{original}'", key=(key,))
+
+
+def _check_in_outs_passed(instances, bound_types: dict) -> None:
+    """IEC 61131-3 wants a VAR_IN_OUT at every call: an instance the program calls passes each
+    VAR_IN_OUT of its FB type, so it binds every pin another instance of the type binds."""
+    for inst in instances:
+        if inst.call == "never":
+            continue
+        for (fb_type, pin), (other, value, _type, key) in bound_types.items():
+            if fb_type == inst.type.upper() and not any(p.upper() == pin for p in inst.in_outs):
+                raise ModelError(f"{inst.type} has the VAR_IN_OUT {pin} ('{key}: {value}' of {other}), which "
+                                 f"every call must pass, and the program calls {inst.original} (call: {inst.call}): "
+                                 f"bind its {key} too, or give it call: never", element=f"instance '{inst.original}'")
 
 
 def is_switched(net, p: int) -> bool:

@@ -6,9 +6,14 @@ embedded runtime runs the in_out form trace-identical with the reference engine.
 from __future__ import annotations
 
 import re
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+
+from tests.codegen.codegen_harness import compare
+from strategies import nets_with_traces
 
 from pn2plc.cli.common import supervised
 from pn2plc.codegen import generate
@@ -29,6 +34,16 @@ class IecInOut(Iec):
 
     name = IN_OUT
     bindings = "in_out"
+
+
+@contextmanager
+def registered(target):
+    """``target`` a choice of every command for the duration (the registry as it was afterwards)."""
+    base._REGISTRY[target.name] = target
+    try:
+        yield target.name
+    finally:
+        del base._REGISTRY[target.name]
 
 
 @pytest.fixture
@@ -89,6 +104,25 @@ def missing_in_outs(text: str) -> list:
                 if pin not in args:
                     missing.append((caller, callee, pin))
     return missing
+
+
+def called_without_its_binding(net) -> bool:
+    """Whether the program calls an instance whose FB type another instance binds to an instance,
+    without that binding: its call could not pass the VAR_IN_OUT."""
+    specs = net.instances or {}
+    requested = set()
+    for t in net.transitions:
+        listed = [t.request] if isinstance(t.request, str) else list(t.request or ())
+        requested |= {path.split(".")[0] for path in listed}
+    keys = {}  # FB type -> binding keys
+    for spec in specs.values():
+        keys.setdefault(spec["type"].upper(), set()).update(
+            k for k, v in spec.items() if k not in ("type", "call") and isinstance(v, str) and v in specs)
+    for name, spec in specs.items():
+        called = spec["call"] != "never" if "call" in spec else name in requested
+        if called and not keys[spec["type"].upper()] <= set(spec):
+            return True
+    return False
 
 
 # --- the name rule --------------------------------------------------------------------------------
@@ -189,3 +223,52 @@ def test_generate_locates_the_refusal_on_the_binding_and_writes_nothing(in_out_t
     column = lines[line - 1].index("silo: S2") + len("silo: ") + 1
     assert err.startswith(f"pn2plc: {SILOS}:{line}:{column}: instance 'FIL2': 'silo: S2': ")
     assert len(err.splitlines()) == 1 and not out.exists()
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(nets_with_traces(instances=True))
+def test_random_nets_with_in_out_bindings_run_as_the_reference(case):
+    """Random nets wired to external FBs (a VALVE or PUMP bound to TANK1, parameters, requests,
+    events from FB outputs): in the in_out form every call passes the tank, and the program runs
+    against the ed. 2 stand-ins exactly like the net."""
+    net, rows = case
+    with registered(IecInOut):
+        try:
+            project = generate(net, target=IN_OUT, style="flat")
+        except ModelError as error:
+            assert "which every call must pass" in error.message and called_without_its_binding(net), error
+            return
+        assert not called_without_its_binding(net)
+        (_name, data), = project.files.items()
+        assert "REF(" not in data.decode() and missing_in_outs(data.decode()) == []
+        assert compare(net, project, rows) is None
+
+
+def test_an_instance_called_without_the_binding_its_type_has_is_refused(in_out_target, tmp_path):
+    """FB type VALVE has the VAR_IN_OUT TANK_IO (V1 binds it): V2, also a VALVE and called every scan,
+    would have to pass one."""
+    path = tmp_path / "valves.yaml"
+    path.write_text("""name: valves
+places:
+  - {name: idle, marking: 1}
+  - {name: open}
+transitions:
+  - {name: OPEN, pre: {idle: 1}, post: {open: 1}, request: V1.REQ}
+  - {name: DONE, kind: uncontrollable, event: V1.OK, pre: {open: 1}, post: {idle: 1}}
+instances:
+  T1: {type: TANK}
+  V1: {type: VALVE, tank: T1}
+  V2: {type: VALVE, call: always}
+""")
+    net = load_net(str(path))
+    with pytest.raises(ModelError, match=r"VALVE has the VAR_IN_OUT TANK_IO \('tank: T1' of V1\), which every call "
+                                         r"must pass, and the program calls V2 \(call: always\)") as caught:
+        generate(net, target=in_out_target, style="flat")
+    assert caught.value.element == "instance 'V2'"
+    assert called_without_its_binding(net)
+    path.write_text(path.read_text().replace("call: always", "call: never"))
+    net = load_net(str(path))
+    assert not called_without_its_binding(net)
+    (_name, data), = generate(net, target=in_out_target, style="flat").files.items()
+    assert "V1(REQ := OPEN, TANK_IO := T1);" in data.decode() and "V2(" not in data.decode()
+

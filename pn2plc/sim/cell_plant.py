@@ -121,6 +121,16 @@ def _check_entry(doc, section, resource, who, key, value) -> None:
                             f"'{resource.name}'{did_you_mean(key, events)}", path, key=True)
         if not isinstance(value, list) or not value or not all(isinstance(v, dict) for v in value):
             raise doc.error(f"the data of '{key}' is a list of mappings (used in turn)", path)
+        if section == "requests":  # its data, or what an action reads from it
+            allowed = {d.data for d in resource.data if d.event == key and d.direction == "input"}
+            allowed |= {name for action in resource.actions for name in action.data}
+        else:
+            allowed = {d.data for d in resource.data if d.event == key and d.direction == "output"}
+        for j, values in enumerate(value):
+            unknown = sorted(set(values) - allowed)
+            if unknown:
+                raise doc.error(f"'{key}' of '{resource.name}' carries no '{unknown[0]}' (its data: "
+                                f"{', '.join(sorted(allowed)) or 'none'})", path + (j, unknown[0]), key=True)
 
 
 # ---------------------------------------------------------------------- the plant
@@ -146,6 +156,7 @@ class CellPlant:
         self.request_data = {name: scenario.of("requests", inst.resource.name, name)
                              for name, inst in self.instances.items()}
         self._request_turn: dict = {}
+        _check_built_from(built, net)
         self.signals = _signals_of(built, net)
         self.requests_of = _requests_of(net, self.instances)
         self.queue = deque()  # (instant, instance, event, signal) in the order they happened
@@ -247,6 +258,19 @@ class CellPlant:
             instance.close()
 
 
+def _check_built_from(built, net) -> None:
+    """The net is the cell's unfolded net (monitor places added by a supervisor are welcome)."""
+    cell_map = built.unfolding.cell_map
+    for tr in net.transitions:
+        if tr.name not in cell_map["transitions"]:
+            raise Pn2plcError(f"transition '{tr.name}' is not in the model of cell '{built.cell.name}': the net "
+                              f"was not built from this cell (pn2plc cell build)", file=net.source)
+    missing = [name for name in cell_map["places"] if name not in set(net.place_names)]
+    if missing:
+        raise Pn2plcError(f"place '{missing[0]}' of cell '{built.cell.name}' is not in the net: the net was not "
+                          f"built from this cell (pn2plc cell build)", file=net.source)
+
+
 def _signals_of(built, net) -> dict:
     """(instance, resource event) -> [(net input signal, comparisons of the event's data)], from the cell map."""
     cell_map = built.unfolding.cell_map["transitions"]
@@ -254,10 +278,7 @@ def _signals_of(built, net) -> dict:
     for tr in net.transitions:
         if tr.kind != UNCONTROLLABLE:
             continue
-        info = cell_map.get(tr.name)
-        if info is None:
-            raise Pn2plcError(f"transition '{tr.name}' of the net is not in the cell's model: the net was not "
-                              f"built from this cell", file=net.source)
+        info = cell_map[tr.name]
         block = built.cell.block(info["block"])
         for row in info["rows"]:
             if block.is_task:

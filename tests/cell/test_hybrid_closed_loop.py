@@ -338,3 +338,16 @@ def test_the_examples_picture_is_what_the_command_draws(tmp_path):
     built, result = run_human_cell(seconds=40.0, record=False)
     fresh = cell_svg_bytes(result, title="human_cell: resources and tasks over time")
     assert fresh == (EXAMPLES / "human_cell.svg").read_bytes()
+
+
+def test_request_data_must_be_the_requests_and_a_net_of_another_cell_is_refused(tmp_path, capsys):
+    path = tmp_path / "scenario.yaml"
+    path.write_text("requests:\n  Worker:\n    go_to_pos: [{destPos: 1}, {speed: 2}]\n")
+    with pytest.raises(Pn2plcError) as caught:
+        read_scenario(path, read_cell_yaml(HUMAN_CELL))
+    assert "'go_to_pos' of 'Worker' carries no 'speed'" in str(caught.value) and caught.value.line == 3
+    net = tmp_path / "net.yaml"
+    assert main(["cell", "build", str(EXAMPLES / "drilling_cell.yaml"), "-o", str(net)]) == 0
+    assert main(["simulate", str(net), "--engine", "st", "--plant", str(HUMAN_CELL), "--scenario",
+                 str(HUMAN_SCENARIO), "--seconds", "1"]) == 2
+    assert "was not built from this cell" in capsys.readouterr().err

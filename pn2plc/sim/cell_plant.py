@@ -214,7 +214,7 @@ class CellPlant:
         """Every own event up to and including ``t_end``, in time order across the cell."""
         while True:
             best = None
-            for order, (name, instance) in enumerate(self.instances.items()):
+            for name, instance in self.instances.items():
                 found = instance.next_event()
                 if found is not None and found[0] <= t_end and (best is None or found[0] < best[0][0]):
                     best = (found, name)

@@ -188,6 +188,7 @@ def test_the_output_is_deterministic_and_ids_come_from_names_only():
     program = "CELL_COORDINATION.TcPOU"
     assert ids(one)[(program, "POU", "CELL_COORDINATION")] == ids(flat)[(program, "POU", "CELL_COORDINATION")]
     assert one.files[program] != flat.files[program]
+    assert generate(net, target="twincat", style="oop", alloc="dynamic").files[program] != one.files[program]
     renamed = PetriNet("other", net.places, net.transitions, instances=net.instances)
     other = generate(renamed, target="twincat", style="oop")
     assert set(ids(other).values()).isdisjoint(ids(one).values())  # the project is part of the path
@@ -298,7 +299,10 @@ def test_blark_parses_random_nets_and_they_run_trace_identical(case):
 def test_random_nets_run_trace_identical_in_the_runtime(case):
     net, rows = case
     for style in ("oop", "flat"):
-        assert compare(net, generate(net, target="twincat", style=style), rows) is None
+        project = generate(net, target="twincat", style=style)
+        for name, data in project.files.items():
+            assert problems(name, data) == [], name
+        assert compare(net, project, rows) is None
 
 
 @pytest.mark.parametrize("make", [reference_net, hostile_names_net])
@@ -307,21 +311,27 @@ def test_reference_nets_run_trace_identical_in_the_runtime(make, style):
     net = make()
     rnd = random.Random(3)
     rows = [{n: rnd.random() < 0.3 for n in net.input_names} for _ in range(300)]
-    assert compare(net, generate(net, target="twincat", style=style), rows) is None
+    project = generate(net, target="twincat", style=style)
+    for name, data in project.files.items():
+        assert problems(name, data) == [], name
+    assert compare(net, project, rows) is None
 
 
 @pytest.mark.parametrize("style", ["oop", "flat"])
 def test_the_runtime_loads_the_written_folder_as_it_is(tmp_path, style):
     from pn2plc.st import load_project
 
-    assert main(["generate", str(SILOS), "--target", "twincat", "--style", style, "-o", str(tmp_path)]) == 0
-    written = sorted(p.name for p in tmp_path.iterdir() if p.suffix.startswith(".Tc"))
+    out, again = tmp_path / "out", tmp_path / "again"
+    for folder in (out, again):
+        assert main(["generate", str(SILOS), "--target", "twincat", "--style", style, "-o", str(folder)]) == 0
+    written = sorted(p.name for p in out.iterdir() if p.suffix.startswith(".Tc"))
+    assert all((again / name).read_bytes() == (out / name).read_bytes() for name in written)  # same bytes
     _net, project = silos(style)
     assert written == sorted(project.files)
-    loaded = load_project(tmp_path)  # the folder, as a TwinCAT PLC project's would be read
+    loaded = load_project(out)  # the folder, as a TwinCAT PLC project's would be read
     assert {name.upper() for name in (*loaded.pous, *loaded.interfaces, *loaded.types)} == \
         {Path(name).stem.upper() for name in written}
-    assert main(["verify", str(SILOS), "--artefact", str(tmp_path), "--runs", "3", "--scans", "150"]) == 0
+    assert main(["verify", str(SILOS), "--artefact", str(out), "--runs", "3", "--scans", "150"]) == 0
 
 
 @pytest.mark.parametrize("style", ["oop", "flat"])

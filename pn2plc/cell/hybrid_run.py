@@ -21,6 +21,11 @@ parameters. A watched condition that is already true when it becomes watched
 occurs at once; one that occurs without firing a row is not offered again
 until a row fires.
 
+This module reads the description (conditions, thresholds, actions, modes,
+which row fires); :class:`pn2plc.cell.hybrid_step.CellResource` steps it in
+time, and :meth:`HybridResource.run` drives that with scripted requests (the
+cell plant drives it with the program's).
+
 ``f(posDes, x2, vmax)`` in an action is :func:`deceleration_point`.
 """
 
@@ -33,7 +38,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pn2plc.cell.expressions import ExpressionError, parse_expression
-from pn2plc.cell.hybrid import LinearMode, Threshold, first_event
+from pn2plc.cell.hybrid import LinearMode, Threshold
 from pn2plc.cell.model import HYBRID, Resource
 from pn2plc.errors import Pn2plcError
 
@@ -62,6 +67,16 @@ def deceleration_point(pos_des: float, x2: float, vmax: float, *, x1: float, a: 
     return pos_des - peak * peak / (2 * a)
 
 
+class _Alone:
+    """The context of a resource run alone: no other block (the constructor refuses rows that test one)."""
+
+    def holds(self, block: str, state: str) -> bool:
+        raise AssertionError(f"a resource run alone tested '{block}.{state}'")
+
+    def is_resource(self, block: str) -> bool:
+        return False
+
+
 @dataclass(frozen=True)
 class Request:
     time: float
@@ -74,7 +89,7 @@ class Run:
     """What happened: events in time order and the time spent per mode."""
 
     instance: str
-    events: list  # {"t", "event", "source": request|condition, "rows": [..], "states": [..], "x": [..]}
+    events: list  # what fired rows: {"t", "event", "source": request|condition|..., "rows", "states", "x", "data"}
     time_per_mode: dict
     final_states: tuple
     final_x: tuple
@@ -240,51 +255,28 @@ class HybridResource:
         if len(initial) != len(self.variables):
             raise self._fail(f"'{self.resource.name}' has {len(self.variables)} continuous variables, "
                               f"not {len(initial)}")
-        x = np.array([self.value(str(v), (), {}) for v in initial], dtype=float)
-        states = list(self.resource.initial)
-        data: dict = {}
-        t = 0.0
-        events, segments, per_mode, spent = [], [], {}, set()
+        from pn2plc.cell.hybrid_step import CellResource
+
+        stepped = CellResource(self.resource, self.instance, self.parameters, self.definitions, context=_Alone(),
+                               scan_s=0.0, until=until, source=self.source, x0=initial)
         pending = list(requests)
-        mode = self.mode_of(states)
         while True:
-            watched = [self.threshold(n, x, data) for n in self.watched(states) if n not in spent]
+            found = stepped.next_event()
             next_request = pending[0].time if pending else until
-            horizon = next_request - t
-            hit = first_event(mode, x, watched, horizon) if (mode is not None and watched) else None
-            if hit is None and mode is None and watched:
-                hit = next(((0.0, (th.name,)) for th in watched if th.holds(x)), None)
-            if hit is not None and hit[0] <= horizon:
-                dt, occurring, source, values = hit[0], hit[1], "condition", {}
+            if found is not None and found[0] <= next_request:  # a condition at a request's instant goes first
+                stepped.advance_to(found[0])
+                stepped.happen(found[1], found[2])
             elif pending:
                 request = pending.pop(0)
-                dt, occurring, source, values = horizon, (request.event,), "request", request.data
+                stepped.advance_to(request.time)
+                stepped.request(request.event, request.data)
             else:
-                dt, occurring = horizon, ()
-            if dt > 0:
-                segments.append((t, t + dt, tuple(float(v) for v in x), mode, tuple(states)))
-            if mode is not None and dt > 0:
-                x = mode.state_at(x, dt)
-            key = mode.name if mode else "none"
-            per_mode[key] = per_mode.get(key, 0.0) + dt
-            t += dt
-            if not occurring:
                 break
-            data.update(values)
-            for name in occurring:
-                fired = self._fire(name, states, x, data)
-                if fired:
-                    spent.clear()
-                    mode = self.mode_of(states)
-                else:
-                    spent.add(name)
-                events.append({"t": round(t, 12), "event": name, "source": source, "rows": fired,
-                               "states": list(states), "x": [round(float(v), 12) for v in x]})
-                if len(events) > MAX_STEPS_PER_INSTANT and all(e["t"] == events[-1]["t"]
-                                                               for e in events[-MAX_STEPS_PER_INSTANT:]):
-                    raise self._fail(f"'{self.instance}': conditions keep firing at t = {t:.9g} s")
-        return Run(instance=self.instance, events=events, time_per_mode=per_mode, final_states=tuple(states),
-                   final_x=tuple(float(v) for v in x), segments=segments)
+        stepped.advance_to(until)
+        stepped.close()
+        return Run(instance=self.instance, events=stepped.log, time_per_mode=stepped.time_per_mode,
+                   final_states=tuple(stepped.states), final_x=tuple(float(v) for v in stepped.x),
+                   segments=stepped.segments)
 
     def _fire(self, event: str, states: list, x, data: dict) -> list[int]:
         """Fire, in each concurrent part, the first enabled row on ``event``; return their 1-based numbers."""

@@ -42,16 +42,18 @@ class CellResource(HybridResource):
 
     def __init__(self, resource, instance: str, parameters: dict, definitions: dict | None = None, *,
                  context, scan_s: float, until: float, durations: dict | None = None,
-                 outputs: dict | None = None, source: str | None = None):
+                 outputs: dict | None = None, source: str | None = None, x0=None):
+        """``durations`` None: completions that are not comparisons never occur by themselves (a resource
+        run alone, driven by its requests); ``x0`` replaces the continuous initial state."""
         self.context = context
         super().__init__(resource, instance, parameters, definitions, source)
         self.scan_s = float(scan_s)
         self.until = float(until)
-        self.durations = {k: float(v) for k, v in (durations or {}).items()}
+        self.durations = None if durations is None else {k: float(v) for k, v in durations.items()}
         self.outputs = {k: list(v) for k, v in (outputs or {}).items()}
         self._turn = {}  # completion -> how many of its outputs were used
         parts = len(resource.initial)
-        initial = resource.continuous.initial if resource.continuous else ()
+        initial = (resource.continuous.initial if resource.continuous else ()) if x0 is None else x0
         x0 = np.array([self.value(str(v), (), {}) for v in initial], dtype=float)
         self.states = list(resource.initial)
         self.entered = [0.0] * parts
@@ -135,7 +137,7 @@ class CellResource(HybridResource):
         for part, (row, end) in sorted(self.timing.items()):
             found.append((end, 0, TIMING, part))
         for part, state in enumerate(self.states):
-            if part in self.timing:
+            if part in self.timing or self.durations is None:
                 continue
             for row in self.resource.rows:
                 if row.source != state:

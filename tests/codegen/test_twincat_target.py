@@ -359,3 +359,24 @@ def test_the_closed_loop_runs_the_twincat_objects_as_the_st_files(capsys):
         runs[target] = json.loads(capsys.readouterr().out)
     assert runs["twincat"].pop("target") == "twincat" and runs["st"].pop("target") == "st"
     assert runs["twincat"] == runs["st"] and runs["st"]["scans"] == 300
+
+
+def test_the_header_is_said_once_and_every_other_object_points_to_it():
+    from dataclasses import replace
+
+    from pn2plc.codegen.targets.twincat import object_views
+
+    project = generate(reference_net(), target="twincat", style="oop").project
+    header = "(* " + project.header + " *)"
+    pointer = "The project header is in CELL_COORDINATION.TcPOU. *)"
+    texts = {name: etree.fromstring(data).find("*/Declaration").text
+             for name, data in generate(reference_net(), target="twincat", style="oop").files.items()}
+    assert [name for name, text in texts.items() if header in text] == ["CELL_COORDINATION.TcPOU"]
+    assert all(text.split("\n", 1)[0].endswith(pointer) for name, text in texts.items()
+               if name != "CELL_COORDINATION.TcPOU")
+    # Without a POU that carries it, the first object says it.
+    pous = tuple(replace(p, comment=None) if p.comment == project.header else p for p in project.pous)
+    views = object_views(replace(project, pous=pous))
+    first = views[0]["name"] + ".TcDUT"
+    assert views[0]["tag"] == "DUT" and header in views[0]["declaration"]
+    assert all(f"The project header is in {first}. *)" in v["declaration"] for v in views[1:])

@@ -21,6 +21,7 @@ and regenerating keeps the ids TwinCAT knows the objects by.
 from __future__ import annotations
 
 import uuid
+
 from pn2plc.codegen.targets.base import Target, register
 
 NAMESPACE = uuid.UUID("5344b1f4-4ea1-4ed9-bfad-321fb8036c6e")  # fixed for good: it makes the ids
@@ -71,15 +72,16 @@ def object_views(project) -> list:
     """The project's objects in project order: data types, interfaces, POUs."""
     from pn2plc.codegen.render import datatype_view, interface_view, plain_text
 
-    pointer = _header_pointer(project)
     views = [{"tag": "DUT", "name": dt.name, "id": guid(project.name, dt.name),
-              "declaration": cdata(_with_header(pointer, plain_text("datatype", datatype_view(dt)))),
+              "declaration": cdata(_with_header(project, dt.name + SUFFIX["DUT"],
+                                                plain_text("datatype", datatype_view(dt)))),
               "body": None, "members": []} for dt in project.data_types]
     for itf in project.interfaces:
         members = [_method(project.name, itf.name, m) for m in itf.methods]
         members += [_property(project.name, itf.name, pr) for pr in itf.properties]
         views.append({"tag": "Itf", "name": itf.name, "id": guid(project.name, itf.name),
-                      "declaration": cdata(_with_header(pointer, plain_text("interface", interface_view(itf)))),
+                      "declaration": cdata(_with_header(project, itf.name + SUFFIX["Itf"],
+                                                        plain_text("interface", interface_view(itf)))),
                       "body": None, "members": _sorted(members)})
     views += [pou_object(project, pou) for pou in project.pous]
     return views
@@ -91,14 +93,14 @@ def pou_object(project, pou, body: str | None = None) -> dict:
     from pn2plc.codegen.sfc_lower import lower_sfc
 
     pou = lower_sfc(pou)  # an SFC body as its ST translation (other POUs as they are)
-    # The POU that carries the project header as its comment says it; the others point to it.
-    header = "" if pou.comment == project.header else _header_pointer(project)
     members = [_method(project.name, pou.name, m) for m in pou.methods]
     members += [_property(project.name, pou.name, pr) for pr in pou.properties]
     members += [{"tag": "Action", "name": a.name, "id": guid(project.name, pou.name, a.name),
                  "declaration": None, "accessors": [], "body": cdata(a.body.text)} for a in pou.actions]
-    return {"tag": "POU", "name": pou.name, "id": guid(project.name, pou.name),
-            "declaration": cdata(_with_header(header, plain_text("pou", pou_view(pou)))),
+    declaration = plain_text("pou", pou_view(pou))
+    if pou.comment != project.header:  # the POU carrying the header as its comment says it already
+        declaration = _with_header(project, pou.name + SUFFIX["POU"], declaration)
+    return {"tag": "POU", "name": pou.name, "id": guid(project.name, pou.name), "declaration": cdata(declaration),
             "body": cdata(body if body is not None else body_text(pou.body)), "members": _sorted(members)}
 
 
@@ -129,24 +131,25 @@ def _sorted(members: list) -> list:
     return sorted(members, key=lambda m: (m["name"].upper(), m["name"]))
 
 
-def _header_pointer(project) -> str:
-    """The one-line comment an object other than the header's own starts with (as on the st
-    target: the header is said once, in the coordination program's declaration)."""
-    from pn2plc.codegen.emit_st import header_pointer
-
+def _header_home(project) -> str:
+    """The file that says the project header: the POU carrying it as its comment (the coordination
+    program), else the first object's."""
     for pou in project.pous:
         if project.header and pou.comment == project.header:
-            return header_pointer(project.header, pou.name + SUFFIX["POU"])
-    return header_pointer(project.header, _first_object(project))
-
-
-def _first_object(project) -> str:
-    """The file of the first object (the header's home when no POU carries it)."""
+            return pou.name + SUFFIX["POU"]
     for tag, units in (("DUT", project.data_types), ("Itf", project.interfaces), ("POU", project.pous)):
         if units:
             return units[0].name + SUFFIX[tag]
     return ""
 
 
-def _with_header(header: str, text: str) -> str:
-    return f"{header}\n{text}" if header else text
+def _with_header(project, file_name: str, text: str) -> str:
+    """``text`` after the header (in its home file) or the one-line pointer to it (elsewhere), as
+    on the st target."""
+    from pn2plc.codegen.emit_st import header_block, header_pointer
+
+    if not project.header:
+        return text
+    home = _header_home(project)
+    return (header_block(project.header) if file_name == home else header_pointer(project.header, home)) \
+        + "\n" + text

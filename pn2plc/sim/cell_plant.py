@@ -335,16 +335,25 @@ class CellRun:
 
 def run_cell(built, net, scenario: Scenario, *, seconds: float, dt_ms: int = 10, target: str = "codesys",
              style: str = "oop", stall_seconds: float = DEFAULT_STALL_SECONDS, record: bool = False,
-             source: str | None = None) -> CellRun:
-    """The generated program of ``net`` (built from the cell ``built``) against the cell's resources."""
+             source: str | None = None, engine: str = "st") -> CellRun:
+    """The generated program of ``net`` (built from the cell ``built``) against the cell's resources.
+
+    ``engine="reference"`` runs the net on the reference scan engine instead of the emitted code (the
+    hybrid simulation of the cell's model itself; ``target`` and ``style`` are then not used)."""
     from pn2plc.equivalence import EmittedEngine, Options
+    from pn2plc.semantics import ReferenceEngine
 
     if not seconds > 0 or int(dt_ms) != dt_ms or dt_ms <= 0:
         raise Pn2plcError("seconds and dt_ms (whole milliseconds) must be positive")
+    if engine not in ("st", "reference"):
+        raise Pn2plcError(f"the cell closed loop runs on the st or the reference engine, not {engine!r}")
     scans = int(round(seconds * 1000.0 / dt_ms))
     until = scans * dt_ms / 1000.0
     plant = CellPlant(built, net, scenario, dt_ms=dt_ms, until=until, source=source)
-    engine = EmittedEngine(net, Options(target=target, style=style, alloc="static", dt_ms=dt_ms))
+    if engine == "st":
+        program = EmittedEngine(net, Options(target=target, style=style, alloc="static", dt_ms=dt_ms))
+    else:
+        program = ReferenceEngine(net, dt_ms=dt_ms)
     columns = [i for i, t in enumerate(net.transitions) if t.kind == CONTROLLABLE]
     column_of = {t: c for c, t in enumerate(columns)}
     order = net.indices_of_kind(CONTROLLABLE)
@@ -362,7 +371,7 @@ def run_cell(built, net, scenario: Scenario, *, seconds: float, dt_ms: int = 10,
     for k in range(scans):
         t = k * dt_ms / 1000.0
         row = plant.inputs_at(t)
-        record_ = engine.scan(row)
+        record_ = program.scan(row)
         if record:
             inputs.append(row)
             markings.append(record_.marking)
@@ -403,8 +412,9 @@ def run_cell(built, net, scenario: Scenario, *, seconds: float, dt_ms: int = 10,
         "seconds": round(until, 3),
         "scans": scans,
         "dt_ms": dt_ms,
-        "target": target,
-        "style": style,
+        "engine": engine,
+        "target": target if engine == "st" else None,
+        "style": style if engine == "st" else None,
         "scenario": scenario.name,
         "notes": {},
         "event_delay_max_s": round(max((shown - at for at, shown, *_ in plant.presented), default=0.0), 9),

@@ -351,3 +351,14 @@ def test_request_data_must_be_the_requests_and_a_net_of_another_cell_is_refused(
     assert main(["simulate", str(net), "--engine", "st", "--plant", str(HUMAN_CELL), "--scenario",
                  str(HUMAN_SCENARIO), "--seconds", "1"]) == 2
     assert "was not built from this cell" in capsys.readouterr().err
+
+
+def test_the_reference_engine_in_the_loop_gives_the_same_run(human_run):
+    """The hybrid simulation of the cell's model itself (the reference scan engine as the discrete part)
+    and the closed loop with the generated code are one and the same run."""
+    built, ran = human_run
+    scenario = read_scenario(HUMAN_SCENARIO, built.cell)
+    model = run_cell(built, built.net, scenario, seconds=40.0, dt_ms=10, record=True, engine="reference")
+    assert model.traces == ran.traces and model.inputs == ran.inputs
+    same = {k: v for k, v in ran.summary.items() if k not in ("engine", "target", "style")}
+    assert {k: v for k, v in model.summary.items() if k not in ("engine", "target", "style")} == same

@@ -380,3 +380,16 @@ def test_the_header_is_said_once_and_every_other_object_points_to_it():
     first = views[0]["name"] + ".TcDUT"
     assert views[0]["tag"] == "DUT" and header in views[0]["declaration"]
     assert all(f"The project header is in {first}. *)" in v["declaration"] for v in views[1:])
+
+
+def test_a_hand_edited_object_is_refused_at_its_line_and_column(tmp_path, capsys):
+    assert main(["generate", str(SILOS), "--target", "twincat", "-o", str(tmp_path)]) == 0
+    capsys.readouterr()
+    silo = tmp_path / "SILO.TcPOU"
+    lines = silo.read_bytes().decode("utf-8-sig").split("\n")
+    (number, line), = [(k + 1, text) for k, text in enumerate(lines) if text.endswith("[IN := VALUE;]]></ST>")]
+    silo.write_bytes(silo.read_bytes().replace(b"IN := VALUE;", b"IN := := VALUE;"))
+    assert main(["verify", str(SILOS), "--artefact", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err == (f"pn2plc: SILO.TcPOU: POU SILO, line {number}, col {line.index('VALUE') + 1}: "
+                   f"expected an expression, found ':='")

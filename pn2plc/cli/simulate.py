@@ -135,8 +135,10 @@ def run_closed_loop(args) -> int:
     from pn2plc.cli.common import out
     from pn2plc.sim.closed_loop import DEFAULT_SECONDS, simulate_file
 
-    if args.engine != "st":
-        raise Pn2plcError("--plant runs the emitted code: use it with --engine st")
+    cell_plant = args.plant.endswith((".yaml", ".yml"))  # a cell's resources also run the reference engine
+    if args.engine != "st" and not (cell_plant and args.engine == "reference"):
+        raise Pn2plcError("--plant runs the emitted code: use it with --engine st (a cell.yaml plant also "
+                          "with --engine reference)")
     if args.inputs or args.trace or args.scans is not None or args.plant_only or args.artefact or args.alloc:
         raise Pn2plcError("--plant drives the inputs itself and generates its project: --inputs, --scans, "
                           "--trace, --plant-only, --artefact and --alloc do not apply")
@@ -145,13 +147,15 @@ def run_closed_loop(args) -> int:
         raise Pn2plcError(f"--seconds must be positive, not {args.seconds}")
     target = args.target or "codesys"
     summary = simulate_file(args.net, args.plant, seconds=seconds, target=target, style=args.style or "oop",
-                            dt_ms=duration_ms(args.dt, "--dt"), plot=args.plot, scenario=args.scenario)
+                            dt_ms=duration_ms(args.dt, "--dt"), plot=args.plot, scenario=args.scenario,
+                            engine=args.engine)
     if args.json:
         out(json.dumps(summary, indent=2, sort_keys=True))
     else:
         cycles = ", ".join(f"{name} {count}" for name, count in summary["cycles"].items())
         violations = ", ".join(f"{name} {count}" for name, count in summary["violations"].items())
-        out(f"{args.net}: {summary['seconds']:g} s, {summary['scans']} scans ({target}, {summary['style']})")
+        ran = "reference engine" if summary.get("engine") == "reference" else f"{target}, {summary['style']}"
+        out(f"{args.net}: {summary['seconds']:g} s, {summary['scans']} scans ({ran})")
         out(f"  cycles completed: {cycles or 'none'}")
         out(f"  physical rule violations: {violations or 'none'}")
         out(f"  FAULTs: {summary['faults']}; deadlock: {'yes' if summary['deadlock'] else 'no'}")

@@ -499,7 +499,7 @@ def _describe(built, net, marking) -> dict:
 
 def simulate_cell_file(net_path, cell_path, *, seconds: float, scenario_path=None, target: str = "codesys",
                        style: str = "oop", dt_ms: int = 10, plot=None,
-                       stall_seconds: float = DEFAULT_STALL_SECONDS) -> dict:
+                       stall_seconds: float = DEFAULT_STALL_SECONDS, engine: str = "st") -> dict:
     """What ``pn2plc simulate NET --engine st --plant cell.yaml`` does: run, write the picture, the summary."""
     from pn2plc.cell.build import build_cell
     from pn2plc.cell.reader import read_cell_yaml
@@ -511,7 +511,7 @@ def simulate_cell_file(net_path, cell_path, *, seconds: float, scenario_path=Non
     net = supervise(load_net(net_path))
     scenario = read_scenario(scenario_path, cell) if scenario_path else Scenario()
     result = run_cell(built, net, scenario, seconds=seconds, dt_ms=dt_ms, target=target, style=style,
-                      stall_seconds=stall_seconds, source=str(cell_path))
+                      stall_seconds=stall_seconds, source=str(cell_path), engine=engine)
     if plot is not None:
         from pn2plc.cell.hybrid_timeline import write_cell_svg
 

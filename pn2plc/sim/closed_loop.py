@@ -84,7 +84,9 @@ def sequences(net) -> dict:
 
     Sequences are the connected components of the plant places (monitor places
     excluded), joined through shared transitions; a component is named after
-    its first initially marked place."""
+    its first initially marked place that a transition can mark again. A place
+    none can (a start-up token) completes no cycle: it is left out, and so is
+    a component with only such places."""
     parent = list(range(len(net.places)))
 
     def find(i):
@@ -102,9 +104,10 @@ def sequences(net) -> dict:
     groups: dict[int, list] = {}
     for i in plant:
         groups.setdefault(find(i), []).append(i)
+    refilled = {p for arcs in net.post_arcs for p, _w in arcs}
     out = {}
     for members in sorted(groups.values()):
-        marked = [i for i in members if net.places[i].marking > 0]
+        marked = [i for i in members if net.places[i].marking > 0 and i in refilled]
         if marked:
             out[net.places[marked[0]].name] = marked
     return out
@@ -294,12 +297,14 @@ class Summary(dict):
 
 def simulate_file(net_path, plant_file, *, seconds: float = DEFAULT_SECONDS, target: str = "codesys",
                   style: str = "oop", dt_ms: int = 10, plot=None, scenario: str | None = None,
-                  scenario_options: dict | None = None, stall_seconds: float = DEFAULT_STALL_SECONDS) -> dict:
+                  scenario_options: dict | None = None, stall_seconds: float = DEFAULT_STALL_SECONDS,
+                  engine: str = "st") -> dict:
     """What ``pn2plc simulate --engine st --plant ...`` does: run, write the picture, return the summary.
 
     ``scenario`` is a name the plant file's ``scenario(name)`` knows, else one from
     ``pn2plc.sim.faults.SCENARIOS``. A ``cell.yaml`` plant runs the cell's resources
-    (:mod:`pn2plc.sim.cell_plant`); its ``scenario`` is a scenario file. The summary has
+    (:mod:`pn2plc.sim.cell_plant`); its ``scenario`` is a scenario file, and ``engine="reference"``
+    runs the net on the reference engine instead of the emitted code. The summary has
     ``cycles, violations, faults, deadlock, seconds, scans`` (plus ``stalled``,
     ``target``, ``style``, with a scenario ``scenario`` and its ``notes``, and
     whatever the plant's ``summary()`` adds, named in its ``plant_keys``).
@@ -310,7 +315,9 @@ def simulate_file(net_path, plant_file, *, seconds: float = DEFAULT_SECONDS, tar
         from pn2plc.sim.cell_plant import simulate_cell_file
 
         return simulate_cell_file(net_path, plant_file, seconds=seconds, scenario_path=scenario, target=target,
-                                  style=style, dt_ms=dt_ms, plot=plot, stall_seconds=stall_seconds)
+                                  style=style, dt_ms=dt_ms, plot=plot, stall_seconds=stall_seconds, engine=engine)
+    if engine != "st":
+        raise Pn2plcError("--plant PLANT.py runs the emitted code: use it with --engine st")
     chosen = _scenario(plant_file, scenario, scenario_options) if scenario else None
     net = _net(net_path)
     result = run(net, plant_file=plant_file, target=target, style=style, seconds=seconds, dt_ms=dt_ms,

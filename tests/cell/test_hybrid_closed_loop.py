@@ -362,3 +362,18 @@ def test_the_reference_engine_in_the_loop_gives_the_same_run(human_run):
     assert model.traces == ran.traces and model.inputs == ran.inputs
     same = {k: v for k, v in ran.summary.items() if k not in ("engine", "target", "style")}
     assert {k: v for k, v in model.summary.items() if k not in ("engine", "target", "style")} == same
+
+
+def test_the_command_runs_the_cell_on_the_reference_engine_too(tmp_path, capsys):
+    net = tmp_path / "net.yaml"
+    assert main(["cell", "build", str(HUMAN_CELL), "-o", str(net)]) == 0
+    capsys.readouterr()
+    assert main(["simulate", str(net), "--engine", "reference", "--plant", str(HUMAN_CELL), "--scenario",
+                 str(HUMAN_SCENARIO), "--seconds", "12", "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["engine"] == "reference" and summary["faults"] == 0
+    assert summary["resources"]["wrk1"]["time_per_state"]["halted"] > 0
+    silo = EXAMPLES.parent / "silos"
+    assert main(["simulate", str(silo / "net.yaml"), "--engine", "reference", "--plant",
+                 str(silo / "plant.py"), "--seconds", "1"]) == 2
+    assert "use it with --engine st" in capsys.readouterr().err

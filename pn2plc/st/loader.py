@@ -52,14 +52,15 @@ def _decode(data: bytes) -> str:
 
 
 def _files_of(path) -> list:
-    """``path`` itself, or for a folder (a TwinCAT PLC project's) its TwinCAT object files, sorted."""
+    """``path`` itself, or for a folder (a TwinCAT PLC project's, or SCL sources such as
+    ``generate --target s7`` writes) its TwinCAT object files and SCL sources, sorted."""
     if not os.path.isdir(path):
         return [path]
     found = sorted(os.path.join(folder, f) for folder, _, files in os.walk(path) for f in files
-                   if is_twincat_file(f))
+                   if is_twincat_file(f) or is_scl_file(f))
     if not found:
-        raise StError("the folder holds no TwinCAT object files (.TcPOU, .TcDUT, .TcIO, .TcGVL)",
-                      file=os.fspath(path))
+        raise StError("the folder holds no TwinCAT object files (.TcPOU, .TcDUT, .TcIO, .TcGVL) "
+                      "and no SCL sources (.scl, .db, .udt)", file=os.fspath(path))
     return found
 
 

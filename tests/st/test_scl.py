@@ -431,3 +431,11 @@ def test_mask_reads_escapes_and_nested_comments_as_the_lexer_does():
     assert "REGION not one" in masked and "REGION real" not in masked and "'it$'s'" in masked
     pou = load_project_text(text, "m.scl").pous["F"]
     assert len(pou.body.stmts) == 2
+
+
+def test_st_check_reads_a_folder_of_scl_sources(capsys):
+    from pn2plc.cli import main
+
+    assert main(["st", "check", str(DATA / "SCL-UnitTesting")]) == 0
+    out = capsys.readouterr().out
+    assert "FUNCTION_BLOCK  UNITTEST" in out and "PROGRAM         MAIN" in out

@@ -54,7 +54,7 @@ methods:
         NO_ROUTE := LOCMAP^.SCAN - PICK_SCAN >= RETRY_SCANS;
       END_IF;
   - name: StartSearch
-    comment: Forget the last answers and send one storage request to every candidate (a candidate given twice gets one).
+    comment: Forget the last answers and route and send one storage request to every candidate (a candidate given twice gets one).
     locals:
       - {name: K, type: INT}
       - {name: J, type: INT}
@@ -63,6 +63,9 @@ methods:
       - {name: ASKED, type: "ARRAY[1..8] OF INT", comment: the candidates already sent a request}
       - {name: NOPATH, type: "ARRAY[1..24] OF INT"}
     body: |
+      FOR K := 1 TO BEST_HOPS DO
+        PTMAP^.NodeAt(BEST[K])^.Unplan();
+      END_FOR;
       PATHS := 0;
       ANS_OVERFLOW := FALSE;
       BEST_TARGET := 0;
@@ -135,7 +138,7 @@ methods:
       END_FOR;
       Before := FALSE;
   - name: PickShortest
-    comment: Choose the shortest answer; it becomes the route of the SU waiting here.
+    comment: Choose the shortest answer; it becomes the route of the SU waiting here, and its nodes show it (PLAN_k).
     locals: [{name: K, type: INT}, {name: CHOSEN, type: INT}]
     body: |
       CHOSEN := 0;
@@ -167,6 +170,13 @@ methods:
       END_FOR;
       IF OCCUPIED THEN
         PTMAP^.NodeAt(BEST_TARGET)^.Book();
+        FOR K := 1 TO BEST_HOPS DO
+          IF K < BEST_HOPS THEN
+            PTMAP^.NodeAt(BEST[K])^.Plan(BEST[K + 1]);
+          ELSE
+            PTMAP^.NodeAt(BEST[K])^.Plan(0);
+          END_IF;
+        END_FOR;
         FOR K := 1 TO 24 DO
           ROUTE[K] := BEST[K];
         END_FOR;

@@ -64,6 +64,13 @@ outputs:
   - {name: NEXT_4, type: BOOL}
   - {name: NEXT_5, type: BOOL}
   - {name: NEXT_6, type: BOOL}
+  - {name: PLAN_1, type: BOOL, comment: "the route the input point chose last goes on from here to TO_1 (it is not reserved yet)"}
+  - {name: PLAN_2, type: BOOL}
+  - {name: PLAN_3, type: BOOL}
+  - {name: PLAN_4, type: BOOL}
+  - {name: PLAN_5, type: BOOL}
+  - {name: PLAN_6, type: BOOL}
+  - {name: PLAN_END, type: BOOL, comment: the route the input point chose last ends here}
 locals:
   - {name: LOCMAP, type: POINTER TO WH_MAP, comment: the location map this node is registered with}
   - {name: FEEDER, type: POINTER TO WH_NODE, comment: the upstream node delivering the SU this node is reserved for}
@@ -267,6 +274,27 @@ methods:
     return: BOOL
     comment: The incoming SU has reached the point where this node takes it over (the end photocell).
     body: Arrived := PC_END;
+  - name: Plan
+    comment: "Mark this node as on the route the input point chose, going on to node NEXT (0: the route ends here)."
+    inputs: [{name: NEXT, type: INT}]
+    body: |
+      PLAN_1 := NEXT <> 0 AND TO_1 = NEXT;
+      PLAN_2 := NEXT <> 0 AND TO_2 = NEXT;
+      PLAN_3 := NEXT <> 0 AND TO_3 = NEXT;
+      PLAN_4 := NEXT <> 0 AND TO_4 = NEXT;
+      PLAN_5 := NEXT <> 0 AND TO_5 = NEXT;
+      PLAN_6 := NEXT <> 0 AND TO_6 = NEXT;
+      PLAN_END := NEXT = 0;
+  - name: Unplan
+    comment: The input point forgets its last route (a new search starts).
+    body: |
+      PLAN_1 := FALSE;
+      PLAN_2 := FALSE;
+      PLAN_3 := FALSE;
+      PLAN_4 := FALSE;
+      PLAN_5 := FALSE;
+      PLAN_6 := FALSE;
+      PLAN_END := FALSE;
   - name: Book
     comment: The input point chose this node as the destination of an SU (only storage locations keep it).
     body: ;

@@ -147,8 +147,11 @@ def build_layout(doc: Document) -> Layout:
 def _check_generated_names(doc, layout) -> None:
     """Refuse a layout whose coordination net would name two places, transitions or instances alike
     (IEC identifiers ignore case)."""
-    from pn2plc.sim.warehouse_net import coordination_net  # the net is built from a checked layout
+    from pn2plc.sim.warehouse_net import MAX_ROUTES, coordination_net, routes  # built from a checked layout
 
+    if len(routes(layout, refuse=False)) > MAX_ROUTES:
+        raise doc.error(f"more than {MAX_ROUTES} routes from the input point to the storage locations "
+                        "(the coordination net has a transition per route)", ("links",))
     net = coordination_net(layout)
     for kind, names in (("place", [p["name"] for p in net["places"]]),
                         ("transition", [t["name"] for t in net["transitions"]]),

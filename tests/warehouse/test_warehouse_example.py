@@ -1,6 +1,7 @@
 """examples/warehouse: the coordination net of the Salerno layout, generated and run against the plant model."""
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -57,7 +58,7 @@ def test_the_closed_loop_keeps_two_sus_off_one_segment_in_every_scan(thesis_run)
     assert summary["missions_completed"] >= 1 and summary["missions_started"] >= 2
     assert result.summary["violations"] == {"collision": 0, "overspeed": 0}  # and every SU at its safe speed
     assert result.summary["faults"] == 0 and not result.summary["deadlock"]
-    tracked = [index[f"at_{n.name}"] for n in load_layout(EXAMPLE / "layout.yaml").nodes]
+    tracked = [i for name, i in index.items() if re.fullmatch(r"R[0-9]+_\w+|at_\w+", name)]  # SUs on their way, stored
     assert np.asarray(result.markings)[:, tracked].sum(axis=1).max() >= 2  # several SUs in the warehouse at once
 
 
@@ -67,7 +68,10 @@ def test_the_generated_program_behaves_like_the_reference_engine():
     net = closed_loop._net(NET)
     result = verify_random(net, Options(target="codesys", style="flat"), runs=2, scans=300, seed=3)
     assert result.divergence is None and result.cases == 600
-    assert len(result.fired) > len(net.transitions) // 2  # the random traces exercise most of the net
+    fired = {net.transitions[t].name for t in result.fired}
+    # past the start-up, the random traces lock routes and move SUs along them
+    assert any(n.startswith("RESERVE_R") for n in fired) and any(n.startswith("END_R") for n in fired)
+    assert len(fired) > 100
 
 
 def test_simulate_command_prints_the_warehouse_summary(tmp_path, capsys):

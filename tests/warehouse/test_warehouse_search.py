@@ -109,3 +109,39 @@ def test_an_elevator_between_levels_costs_from_the_last_level_it_passed():
     got = {tuple(by_id[i] for i in path): length for path, length in found["paths"]}
     assert got == oracle.feasible_paths(layout, "A1", scenario["candidates"], scenario["out_of_order"],
                                         scenario["elevators"])
+
+
+def test_the_chosen_route_is_marked_on_its_nodes_and_forgotten_by_the_next_search():
+    layout = load_layout(LAYOUT)
+    scenario = layout.scenarios["thesis"]
+    rt = bench.runtime({n.name: FB_TYPES[n.type] for n in layout.nodes})
+    bench.configure(rt, layout, {n.name: n.name for n in layout.nodes}, **scenario)
+    by_id = {n.id: n.name for n in layout.nodes}
+
+    def planned():
+        """node -> the downstream neighbour its PLAN_k names, or None for PLAN_END (nodes with a mark only)."""
+        out = {}
+        for node in layout.nodes:
+            marks = [k for k in range(1, 7) if rt.read(f"{node.name}.PLAN_{k}")]
+            if rt.read(f"{node.name}.PLAN_END"):
+                marks.append(None)
+            if marks:
+                assert len(marks) == 1, (node.name, marks)
+                out[node.name] = None if marks[0] is None else by_id[rt.read(f"{node.name}.TO_{marks[0]}")]
+        return out
+
+    rt.write("A1.PC_END", True)  # an SU in front of the reader: the route becomes its route and is marked
+    rt.write("A1.RFID_ID", 7)
+    rt.scan()
+    found = bench.search(rt, "A1")
+    best = [by_id[i] for i in found["best"]]
+    assert best[-1] == "B11"
+    assert planned() == {**dict(zip(best, best[1:])), best[-1]: None}
+    rt.write("A1.CAND_5", 0)  # B11 no longer a candidate: another route, and nothing left of the first
+    rt.write("B11.RUNNING", False)
+    for _ in range(3):  # the first SEARCH service back in IDLE
+        rt.scan()
+    found = bench.search(rt, "A1")
+    second = [by_id[i] for i in found["best"]]
+    assert second[-1] != "B11"
+    assert planned() == {**dict(zip(second, second[1:])), second[-1]: None}

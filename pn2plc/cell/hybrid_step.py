@@ -52,6 +52,11 @@ class CellResource(HybridResource):
         self.durations = None if durations is None else {k: float(v) for k, v in durations.items()}
         self.outputs = {k: list(v) for k, v in (outputs or {}).items()}
         self._turn = {}  # completion -> how many of its outputs were used
+        timed_conditions = sorted(set(self.durations or ()) & set(self.comparisons))
+        if timed_conditions:
+            event = timed_conditions[0]
+            raise self._fail(f"'{event}' of '{resource.name}' is a condition on its continuous state "
+                              f"({self.definitions[event]}): it happens when that becomes true, it has no duration")
         parts = len(resource.initial)
         initial = (resource.continuous.initial if resource.continuous else ()) if x0 is None else x0
         x0 = np.array([self.value(str(v), (), {}) for v in initial], dtype=float)
@@ -172,7 +177,7 @@ class CellResource(HybridResource):
             self.entered[what] = self.t
             return self._changed(f"{row.source} -> {row.target} after its duration", "duration",
                                  [row.index + 1], {})
-        values = self._output_of(what) if kind == COMPLETION else {}
+        values = self._output_of(what) if what in self.resource.completions else {}
         self.data.update(values)
         fired = self._fire(what, self.states, self.x, self.data)
         if not fired:

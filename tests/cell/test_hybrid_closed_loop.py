@@ -377,3 +377,10 @@ def test_the_command_runs_the_cell_on_the_reference_engine_too(tmp_path, capsys)
     assert main(["simulate", str(silo / "net.yaml"), "--engine", "reference", "--plant",
                  str(silo / "plant.py"), "--seconds", "1"]) == 2
     assert "use it with --engine st" in capsys.readouterr().err
+
+
+def test_a_duration_for_a_continuous_condition_is_refused(tmp_path):
+    scenario = HUMAN_SCENARIO.read_text().replace("durations:", "durations:\n  Worker: {at_final_position: 1.0}")
+    with pytest.raises(Pn2plcError, match="'at_final_position' of 'Worker' is a condition on its continuous state"):
+        run_human_cell(seconds=1.0, record=False, cell_text=HUMAN_CELL.read_text(), scenario_text=scenario,
+                       tmp_path=tmp_path)

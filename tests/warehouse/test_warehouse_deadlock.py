@@ -10,14 +10,17 @@ places' labels, not through the builder's own tables.
 
 import re
 
+import networkx as nx
 import numpy as np
 import pytest
+from hypothesis import event, given, settings
+from hypothesis import strategies as st
 
 from pn2plc.analysis.budget import MemoryBudget, parse_memory_size
 from pn2plc.analysis.reachability import explore
 from pn2plc.io.yaml_net import parse_net_yaml
 from pn2plc.sim.closed_loop import supervise
-from pn2plc.sim.warehouse_layout import load_layout
+from pn2plc.sim.warehouse_layout import Layout, Node, load_layout
 from pn2plc.sim.warehouse_net import coordination_net, net_text
 
 from tests.warehouse.test_warehouse_example import EXAMPLE, NET
@@ -93,3 +96,54 @@ def test_route_locking_is_deadlock_free_with_every_stored_su_holding_its_locatio
     net = supervised(net_text(layout, "layout.yaml", in_flight=1, hold_leaves=True))
     r = explore(net, 400_000, budget=MemoryBudget(parse_memory_size(BUDGET)))
     assert r.complete and not len(r.deadlock_states)
+
+
+@st.composite
+def small_layouts(draw):
+    """Layouts of 3 to 6 nodes: an input point, belts and elevators, at least one storage location, reversible
+    links drawn at random on top of a tree from the input point."""
+    n = draw(st.integers(3, 6))
+    names = [f"N{i}" for i in range(1, n + 1)]
+    kinds = ["input"] + [draw(st.sampled_from(("conveyor", "storage", "elevator"))) for _ in names[1:]]
+    if "storage" not in kinds:
+        kinds[draw(st.integers(1, n - 1))] = "storage"
+    arcs = []
+    for i in range(2, n + 1):
+        up = f"N{draw(st.integers(1, i - 1))}"
+        arcs.append((up, f"N{i}"))
+        if up != "N1":
+            arcs.append((f"N{i}", up))
+    for a in names[1:]:
+        for b in names[1:]:
+            if a < b and (a, b) not in arcs and draw(st.booleans()):
+                arcs += [(a, b), (b, a)]
+    nodes = tuple(Node(name, i, kind, "Z", 1, 100) for i, (name, kind) in enumerate(zip(names, kinds), 1))
+    return Layout("random", 50, nodes, tuple(arcs), {})
+
+
+def head_on_possible(layout) -> bool:
+    """Whether two SUs, each locking only its next segment, can end up each on the segment the other needs:
+    routes r1, r2 (networkx's simple paths from the input point to the storage locations), r1 going X -> Y and
+    r2 Y -> X, the first SU on X and the second reaching Y without passing X (or the other way round)."""
+    graph = nx.DiGraph(list(layout.arcs))
+    entry = layout.nodes[0].name
+    found = [p for nd in layout.nodes if nd.type == "storage" and nd.name in graph
+             for p in nx.all_simple_paths(graph, entry, nd.name)] if entry in graph else []
+    for r1 in found:
+        for r2 in found:
+            for x, y in zip(r1, r1[1:]):
+                if (y, x) in set(zip(r2, r2[1:])) and x not in r2[:r2.index(y)]:
+                    return True
+    return False
+
+
+@settings(max_examples=25, deadline=None)
+@given(small_layouts())
+def test_random_layouts_route_locking_never_deadlocks_and_next_segment_locking_exactly_when_sus_can_meet(layout):
+    event(f"head-on possible: {head_on_possible(layout)}")
+    for reserve in ("path", "next"):
+        net = supervise(parse_net_yaml(net_text(layout, "random", reserve=reserve, in_flight=2)))
+        r = explore(net, 100_000, budget=MemoryBudget(parse_memory_size(BUDGET)))
+        assert r.complete
+        dead = len(r.deadlock_states) > 0
+        assert dead == (reserve == "next" and head_on_possible(layout)), (reserve, layout.arcs)

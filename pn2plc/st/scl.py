@@ -24,8 +24,10 @@ it is read here:
 
 Block properties and REGION lines are blanked (same length, same lines) before the
 standard lexer runs, so every token keeps its line and column in the file. What SCL has
-and this runtime does not execute (``IEC_TIMER``'s ``.TON()`` calls, Siemens system
-instructions, tags of the PLC tag table) parses and is left to the checker, which names it.
+and this runtime does not execute (Siemens system instructions, tags of the PLC tag table)
+parses and is left to the checker, which names it. ``IEC_TIMER`` and ``IEC_COUNTER`` instances
+of a block, which TIA Portal calls by the instruction's name (``#t.TON(...)``), become the IEC
+FB they are called as.
 """
 
 from __future__ import annotations
@@ -55,6 +57,9 @@ TYPE_ALIASES = {"TON_TIME": "TON", "TOF_TIME": "TOF", "TP_TIME": "TP",
                 "CTU_INT": "CTU", "CTD_INT": "CTD", "CTUD_INT": "CTUD"}
 _IDENTIFIER = re.compile(r"[A-Z_][A-Z0-9_]*")
 _COMPOUND = {"+=": "+", "-=": "-", "*=": "*", "/=": "/"}
+# TIA Portal's instance types called by an instruction's name: #t.TON(...), #c.CTU(...)
+INSTRUCTION_TYPES = {"IEC_TIMER": ("TON", "TOF", "TP"), "IEC_LTIMER": ("TON", "TOF", "TP"),
+                     "IEC_COUNTER": ("CTU", "CTD", "CTUD")}
 
 
 def is_scl_file(path: str) -> bool:
@@ -211,6 +216,24 @@ def scl_tokens(text: str, file: str) -> list:
     return out
 
 
+def _base(spec):
+    """The element type of an array type (the type itself otherwise)."""
+    while isinstance(spec, A.ArraySpec):
+        spec = spec.elem
+    return spec if isinstance(spec, A.TypeRef) else A.TypeRef("")
+
+
+def _root(node):
+    while isinstance(node, (A.Member, A.Index)):
+        node = node.obj
+    return node
+
+
+def _root_name(node):
+    root = _root(node)
+    return root.name if isinstance(root, A.Name) else None
+
+
 def _quoted_name(token: Token, file: str) -> str:
     """A quoted name as the runtime's name: upper-cased, and where it is no identifier (TIA Portal
     allows ``"Motor 1"``) each other character written ``__XX`` (its code in hex), which no
@@ -262,8 +285,43 @@ class SclParser(Parser):
         stmts = self.parse_statements()
         self.expect(end)
         self.accept(";")
+        self._instruction_instances(decls, stmts)
         return A.Pou("PROGRAM" if kind == "ORGANIZATION_BLOCK" else kind, name, decls, A.Body("ST", stmts),
                      return_type=ret, pos=self.pos(start), file=self.file)
+
+    def _instruction_instances(self, decls, stmts) -> None:
+        """TIA Portal's ``IEC_TIMER`` / ``IEC_COUNTER`` instances are called by the instruction's
+        name, ``#t.TON(IN := ..., PT := ...)``: each of the block's own instances becomes the IEC FB
+        it is called as (``t : TON``, ``t(IN := ..., PT := ...)``). One called as two instructions
+        is a located error; one never called stays as it is (the checker names its type)."""
+        instances = {d.name: d for d in decls if _base(d.type).name in INSTRUCTION_TYPES}
+        if not instances:
+            return
+        kinds: dict = {}
+
+        def visit(node):
+            if isinstance(node, list):
+                for item in node:
+                    visit(item)
+                return
+            if not hasattr(node, "__dataclass_fields__"):
+                return
+            if isinstance(node, A.Call) and isinstance(node.func, A.Member):
+                root = _root_name(node.func.obj)
+                decl = instances.get(root)
+                if decl is not None and node.func.name in INSTRUCTION_TYPES[_base(decl.type).name]:
+                    if kinds.setdefault(root, node.func.name) != node.func.name:
+                        raise StError(f"{_base(decl.type).name} instance '{root}' is called as "
+                                      f"{kinds[root]} and as {node.func.name}: one instruction per instance "
+                                      f"is supported", file=self.file, line=_root(node.func).pos[0],
+                                      column=_root(node.func).pos[1], pou=self.pou)
+                    node.func = node.func.obj
+            for name in node.__dataclass_fields__:
+                visit(getattr(node, name))
+
+        visit(stmts)
+        for name, kind in kinds.items():
+            _base(instances[name].type).name = kind
 
     def parse_data_block(self) -> A.GlobalVars:
         """A global DB (its VAR or STRUCT, start values after BEGIN) or an instance DB of an FB

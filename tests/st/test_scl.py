@@ -19,8 +19,7 @@ FIXTURES = {
     "tia-portal-mcp/AnalogInput.scl": ({"ANALOGINPUT": "ok"}, {"ANALOGINPUTSETTINGS"}, set(),
                                        ["unknown function 'SCALE_X_REAL'", "unknown function 'NORM_X'"]),
     "tia-portal-mcp/AnalogInputSettings.udt": ({}, {"ANALOGINPUTSETTINGS"}, set(), []),
-    "tia-portal-mcp/DamperDigital.scl": ({"DAMPERDIGITAL": "ok"}, set(), set(),
-                                        ["type 'IEC_TIMER' is not in the project"]),
+    "tia-portal-mcp/DamperDigital.scl": ({"DAMPERDIGITAL": "ok"}, set(), set(), []),
     "tia-portal-mcp/Simulation_DB.db": ({}, set(), {"SIMULATION_DB"}, []),
     "tia-portal-mcp/nStageHeater.scl": ({"NSTAGEHEATER": "error"}, set(), set(),
                                         ["array bound 'HEATERSTAGES'", "unknown variable 'FIRSTSCAN'"]),
@@ -85,7 +84,8 @@ def test_real_export_declarations():
     sections = {v.name: v.section for v in damper.vars}
     assert sections["TYPE"] == "VAR_INPUT"  # "Type", a quoted name that is a keyword elsewhere
     assert sections["MANUALOPEN"] == "VAR_IN_OUT"
-    assert [v.name for v in damper.vars if v.type.name == "IEC_TIMER"] == [
+    # IEC_TIMER instances called as #t.TON(...) are read as TON instances called as #t(...)
+    assert [v.name for v in damper.vars if v.type.name == "TON"] == [
         "NOTOPENEDTON", "NOTCLOSEDTON", "DOUBLESIGNALTON"]
     analog = load_project(DATA / "tia-portal-mcp/AnalogInput.scl")
     timers = [v for v in analog.pous["ANALOGINPUT"].vars if v.name.startswith("TON_")]
@@ -439,3 +439,53 @@ def test_st_check_reads_a_folder_of_scl_sources(capsys):
     assert main(["st", "check", str(DATA / "SCL-UnitTesting")]) == 0
     out = capsys.readouterr().out
     assert "FUNCTION_BLOCK  UNITTEST" in out and "PROGRAM         MAIN" in out
+
+
+def test_a_real_export_with_iec_timers_runs():
+    """DamperDigital as TIA Portal exported it, called from an OB written here: its alarm for a
+    damper that does not open rises when the open command has lasted MovementTime, as a TON
+    (modelled here in Python) says."""
+    caller = """DATA_BLOCK "Damper_DB" "DamperDigital"
+BEGIN
+   MovementTime := T#50ms;
+   Info := TRUE;
+END_DATA_BLOCK
+
+ORGANIZATION_BLOCK "Main"
+   VAR_INPUT
+      open : Bool;
+      opened : Bool;
+   END_VAR
+   VAR_TEMP
+      manualOpen : Bool;
+      manualClose : Bool;
+   END_VAR
+BEGIN
+   "Damper_DB"(AutoOpen := #open, Opened := #opened, ManualOpen := #manualOpen, ManualClose := #manualClose);
+END_ORGANIZATION_BLOCK
+"""
+    project = load_project(DATA / "tia-portal-mcp/DamperDigital.scl")
+    project.merge(load_project_text(caller, "main.scl"))
+    rt = Runtime(project, program="MAIN", dt_ms=10)
+    rng = random.Random(11)
+    held_since = None   # the model: NotOpened (Open AND NOT Opened) of the previous scan feeds the TON
+    not_opened = False
+    for scan in range(400):
+        inputs = {"OPEN": rng.random() < 0.8, "OPENED": rng.random() < 0.15}
+        if not_opened:
+            held_since = scan if held_since is None else held_since
+        else:
+            held_since = None
+        rt.scan(inputs)
+        want = held_since is not None and (scan - held_since) * 10 >= 50
+        assert rt.read("DAMPER_DB.ERRORNOTOPENED") == want, scan
+        not_opened = rt.read("DAMPER_DB.OPEN") and not inputs["OPENED"]
+        assert rt.read("DAMPER_DB.NOTOPENED") == not_opened
+
+
+def test_an_iec_timer_called_as_two_instructions_is_refused():
+    text = ("FUNCTION_BLOCK \"F\"\n   VAR\n      t : IEC_TIMER;\n   END_VAR\nBEGIN\n"
+            "   #t.TON(IN := TRUE, PT := T#1s);\n   #t.TOF(IN := TRUE, PT := T#1s);\nEND_FUNCTION_BLOCK\n")
+    with pytest.raises(StError, match="called as TON and as TOF") as caught:
+        load_project_text(text, "t.scl")
+    assert (caught.value.line, caught.value.column) == (7, 4)

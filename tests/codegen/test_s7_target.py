@@ -318,3 +318,20 @@ def test_scl_words_are_never_generated_names():
 
     assert not (names | members) & set(SCL_WORDS)
     assert compare(net, project, [{"TITLE": True}] * 3) is None
+
+
+def test_simulate_with_the_s7_files_writes_the_reference_trace(tmp_path):
+    net_file = tmp_path / "timed.yaml"
+    from pn2plc.io import save_net
+
+    save_net(timed_net(), str(net_file))
+    inputs = tmp_path / "in.csv"
+    inputs.write_text("scan,GO,ACK\n0,1,0\n3,0,0\n9,0,1\n10,0,0\n12,1,0\n")
+    traces = {}
+    for engine in ("reference", "st"):
+        out = tmp_path / f"{engine}.csv"
+        extra = ["--target", "s7", "--style", "flat"] if engine == "st" else []
+        assert main(["simulate", str(net_file), "--inputs", str(inputs), "--scans", "30", "--engine", engine,
+                     *extra, "--trace", str(out)]) == 0
+        traces[engine] = out.read_bytes()
+    assert traces["st"] == traces["reference"] and traces["st"].count(b"\n") > 20

@@ -372,8 +372,12 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
                 if standard:
                     raise ModelError(f"'{key}: {value}': a standard FB ({fb_type}) has no pointer inputs",
                                      element=element, key=(key,))
+                if in_out and lib is not None:  # the shipped FBs are written with pointer pins
+                    raise ModelError(f"'{key}: {value}': the shipped FB type {fb_type} takes the bound instance "
+                                     f"through a pointer, which the {target.name} target does not write (its "
+                                     f"bindings are VAR_IN_OUT)", element=element, key=(key,))
                 if in_out:
-                    pin = pin_map.get(key) or in_out_pin(key, scope_names)
+                    pin = in_out_pin(key, scope_names)
                     _check_one_bound_type(bound_types, target, fb_type, pin, original, value,
                                           _type_of(instances_spec[value]), key)
                 else:

@@ -20,7 +20,8 @@ from pn2plc.codegen import generate
 from pn2plc.codegen.fb_pins import in_out_pin
 from pn2plc.codegen.targets import base
 from pn2plc.codegen.targets.iec import Iec
-from pn2plc.equivalence import Options, verify_exhaustive, verify_random
+from pn2plc.codegen.targets.plcopen import Plcopen
+from pn2plc.equivalence import Options, external_stubs, verify_exhaustive, verify_random
 from pn2plc.errors import ModelError
 from pn2plc.io import load_net
 
@@ -272,3 +273,43 @@ instances:
     (_name, data), = generate(net, target=in_out_target, style="flat").files.items()
     assert "V1(REQ := OPEN, TANK_IO := T1);" in data.decode() and "V2(" not in data.decode()
 
+
+
+class ExtendsInOut(Plcopen):
+    """A dialect with EXTENDS and in_out bindings: a derived instance passes for its base."""
+
+    name = "extends-in-out"
+    oop = True
+    bindings = "in_out"
+
+
+def test_with_extends_a_pin_takes_instances_of_a_base_and_a_derived_type():
+    """The silo net as it is: FILLING's VAR_IN_OUT SILO_IO is a SILO; the stand-in
+    SILO_WITH_MIXER_AND_HEATER EXTENDS SILO, and the embedded runtime runs it as the reference."""
+    net = supervised(load_net(str(SILOS)))
+    with registered(ExtendsInOut) as name:
+        project = generate(net, target=name, style="flat")
+        text = " ".join(next(iter(project.files.values())).decode().split())  # the header, lines joined
+        assert "VAR_IN_OUT SILO_IO : SILO or SILO_WITH_MIXER_AND_HEATER" in text
+        assert "declare it with a base type they all EXTEND" in text
+        stubs = {n: t.decode() for n, t in external_stubs(project.plan).items()}
+        assert "FUNCTION_BLOCK SILO_WITH_MIXER_AND_HEATER EXTENDS SILO" in stubs["external_SILO_WITH_MIXER_AND_HEATER.st"]
+        assert "VAR_IN_OUT\n    SILO_IO : SILO;" in stubs["external_FILLING.st"]
+        result = verify_random(net, Options(target=name, style="flat"), runs=3, seed=1)
+        assert result.passed, result.divergence.describe(net)
+        assert result.fired == set(range(len(net.transitions)))
+
+
+def test_a_shipped_fb_with_a_pointer_pin_is_refused_on_an_in_out_target():
+    """The st target ships the service library, whose FILLING takes its silo through POINTER TO:
+    with in_out bindings it could not be called with the silo, so it is refused, not miswritten."""
+    from pn2plc.codegen.targets.st import St
+
+    class StInOut(St):
+        name = "st-in-out"
+        bindings = "in_out"
+
+    net = supervised(load_net(str(SILOS)))
+    with registered(StInOut) as name, pytest.raises(ModelError, match=r"'silo: S1': the shipped FB type FILLING "
+                                                                      r"takes the bound instance through a pointer"):
+        generate(net, target=name, style="flat")

@@ -48,8 +48,7 @@ places:
 - {name: joined_C4}
 - {name: joined_CL}
 - {name: A1_clear, label: the input point can take an SU}
-- {name: in_flight, marking: 2, label: SUs that may still be admitted before the first of those on their way is
-    stored}
+- {name: in_flight, marking: 2, label: SUs that may still be admitted (a stored SU gives its place back)}
 - {name: infeed_open, label: the infeed may bring the next SU}
 - {name: waiting, label: 'an SU on the input point, identified'}
 - {name: searching, label: path search running}

@@ -129,7 +129,7 @@ def coordination_net(layout: Layout, reserve: str = "path", in_flight: int = DEF
     places += [{"name": f"joined_{n.name}"} for n in layout.nodes]
     places += [{"name": "A1_clear", "label": "the input point can take an SU"},
                {"name": "in_flight", "marking": in_flight,
-                "label": "SUs that may still be admitted before the first of those on their way is stored"},
+                "label": "SUs that may still be admitted (a stored SU gives its place back)"},
                {"name": "infeed_open", "label": "the infeed may bring the next SU"},
                {"name": "waiting", "label": "an SU on the input point, identified"},
                {"name": "searching", "label": "path search running"},

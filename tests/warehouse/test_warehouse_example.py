@@ -58,8 +58,16 @@ def test_the_closed_loop_keeps_two_sus_off_one_segment_in_every_scan(thesis_run)
     assert summary["missions_completed"] >= 1 and summary["missions_started"] >= 2
     assert result.summary["violations"] == {"collision": 0, "overspeed": 0}  # and every SU at its safe speed
     assert result.summary["faults"] == 0 and not result.summary["deadlock"]
+    # the cycles the closed loop counts are the in-flight tokens coming back: one per SU stored
+    assert result.summary["cycles"] == {"in_flight": summary["missions_completed"]}
     tracked = [i for name, i in index.items() if re.fullmatch(r"R[0-9]+_\w+|at_\w+", name)]  # SUs on their way, stored
     assert np.asarray(result.markings)[:, tracked].sum(axis=1).max() >= 2  # several SUs in the warehouse at once
+
+
+def test_the_start_up_token_is_no_sequence_the_in_flight_token_is():
+    net = closed_loop._net(NET)
+    names = {name: [net.places[i].name for i in marked] for name, marked in closed_loop.sequences(net).items()}
+    assert names == {"in_flight": ["in_flight"]}  # 'boot' is marked once and never again
 
 
 def test_the_generated_program_behaves_like_the_reference_engine():

@@ -257,6 +257,19 @@ def test_the_in_out_bindings_of_the_silo_net_compile_natively(toolchain, tmp_pat
     engine.close()
 
 
+@pytest.mark.xfail(strict=True, raises=Exception, reason=(
+    "matiec 6bb2c33's iec2c crashes (SIGSEGV in stage 4: generate_c_st_c's ref_expression_c visit -> "
+    "first_nonfb_vardecltype(NULL), the same defect) on REF() of an FB instance, `FIL1.PTSILO := REF(S1);`"))
+def test_the_pointer_bindings_of_the_silo_net_compile_natively_through_beremiz(toolchain, tmp_path):
+    """The same net through the plcopen XML (ed. 3 references assigned every scan) and Beremiz."""
+    from codegen.test_codegen_in_out_bindings import one_silo_type
+
+    net = one_silo_type(tmp_path, "TANK")
+    engine, = engines([net], "plcopen", toolchain)
+    assert check(net, engine, runs=3)
+    engine.close()
+
+
 @pytest.mark.parametrize("route", ["iec", "plcopen"])
 def test_a_firing_that_changes_no_marking_compiles_natively(toolchain, route):
     net = PetriNet("selfloop", [Place("p0", 1)],

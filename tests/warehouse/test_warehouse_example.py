@@ -173,3 +173,16 @@ def test_node_names_that_would_run_together_in_place_names_are_refused():
             "one_way:\n  - [A_B, C]\n  - [A, B_C]\n")
     with pytest.raises(Pn2plcError, match=r"^<input>:6:3: node 'A_B'"):
         build_layout(load_yaml_text(text))
+
+
+def test_a_layout_with_more_routes_than_the_net_can_hold_is_refused_at_its_links():
+    belts = [f"N{i}" for i in range(12)]  # a ring, each belt linked to the next two: 448 routes from A1 to S1
+    links = sorted({tuple(sorted((belts[i], belts[(i + k) % 12]))) for i in range(12) for k in (1, 2)})
+    text = ("name: x\npitch: 1\nnodes:\n  A1: {type: input, level: 1, length: 10}\n"
+            + "".join(f"  {b}: {{type: conveyor, level: 1, length: 10}}\n" for b in belts)
+            + "  S1: {type: storage, level: 1, length: 10}\nlinks:\n"
+            + "".join(f"  - [{a}, {b}]\n" for a, b in links) + "  - [N6, S1]\none_way:\n  - [A1, N0]\n")
+    with pytest.raises(Pn2plcError) as info:
+        build_layout(load_yaml_text(text))
+    assert str(info.value) == ("<input>:19:3: more than 256 routes from the input point to the storage locations "
+                               "(the coordination net has a transition per route)")

@@ -384,3 +384,115 @@ def test_a_duration_for_a_continuous_condition_is_refused(tmp_path):
     with pytest.raises(Pn2plcError, match="'at_final_position' of 'Worker' is a condition on its continuous state"):
         run_human_cell(seconds=1.0, record=False, cell_text=HUMAN_CELL.read_text(), scenario_text=scenario,
                        tmp_path=tmp_path)
+
+
+TANK_CELL = """
+name: tank_cell
+resources:
+  - name: Tank
+    kind: hybrid
+    states: [idle, filling, full_idle, draining]
+    initial: [idle]
+    requests: [fill_request, drain_request]
+    completions: [full, empty]
+    transitions:
+      - {from: idle, when: fill_request, to: filling}
+      - {from: filling, when: full, to: full_idle}
+      - {from: full_idle, when: drain_request, to: draining}
+      - {from: draining, when: empty, to: idle}
+    conditions:
+      full: Tank.x1 >= high
+      empty: Tank.x1 <= low
+    continuous:
+      variables: [x1, x2]
+      initial: [0, 0]
+      modes:
+        - {name: fill, states: [filling], A: %(A1)s, B: %(B1)s, u: 1}
+        - {name: drain, states: [draining], A: %(A2)s, B: %(B2)s, u: -1}
+tasks:
+  - name: Batch
+    phases: [ready, filling, filled, draining]
+    initial: ready
+    requests: [tnk_fill, tnk_drain]
+    completions: [tnk_full, tnk_empty]
+    transitions:
+      - {from: ready, when: tnk_fill, to: filling}
+      - {from: filling, when: tnk_full, to: filled}
+      - {from: filled, when: tnk_drain, to: draining}
+      - {from: draining, when: tnk_empty, to: ready}
+    links:
+      - {event: tnk_fill, resource: Tank, role: acquire, as: fill_request}
+      - {event: tnk_full, resource: Tank, as: full}
+      - {event: tnk_drain, resource: Tank, role: release, as: drain_request}
+      - {event: tnk_empty, resource: Tank, as: empty}
+instances:
+  Tank: [tnk1]
+  Batch: [bat1]
+"""
+RK4_STEP = 2e-3
+
+
+def rk4_path(A, b, x0, duration):
+    """Classical Runge-Kutta at a fixed step: the reference the exact flow is compared with."""
+    count = max(1, int(math.ceil(duration / RK4_STEP)))
+    h = duration / count
+    x, out = np.asarray(x0, dtype=float), [np.asarray(x0, dtype=float)]
+    f = lambda y: A @ y + b  # noqa: E731
+    for _ in range(count):
+        k1 = f(x)
+        k2 = f(x + h / 2 * k1)
+        k3 = f(x + h / 2 * k2)
+        k4 = f(x + h * k3)
+        x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        out.append(x)
+    return h, np.array(out)
+
+
+coefficient = st.floats(min_value=-1.0, max_value=1.0).map(lambda v: round(v, 2))
+decay = st.floats(min_value=0.05, max_value=1.0).map(lambda v: round(v, 2))
+
+
+@settings(max_examples=4)
+@given(p1=decay, s1=decay, q1=coefficient, r1=coefficient, p2=decay, s2=decay, q2=coefficient,
+       b1=st.tuples(st.floats(0.2, 2.0), coefficient), b2=st.tuples(st.floats(0.2, 2.0), coefficient),
+       high=st.floats(0.1, 1.5), gap=st.floats(0.05, 1.0))
+def test_random_linear_modes_in_the_loop_miss_no_crossing_and_replay_on_the_reference(
+        p1, s1, q1, r1, p2, s2, q2, b1, b2, high, gap):
+    """Random stable modes (A with negative diagonal, bounded coupling) for a tank filled to ``high`` and
+    drained to ``low``: within every stretch of flow of the run, the fine fixed-step reference never sees the
+    watched condition become true before the stretch ends, and where the stretch ends on the event the
+    reference is there too; the run replays on the reference engine byte for byte."""
+    from pn2plc.sim.cell_plant import Scenario
+
+    high, low = round(high, 3), round(high - gap, 3)
+    A1, A2 = [[-p1, q1], [r1, -s1]], [[-p2, q2], [0.0, -s2]]
+    B1, B2 = [[round(b1[0], 2)], [b1[1]]], [[round(b2[0], 2)], [b2[1]]]
+    text = TANK_CELL % {"A1": A1, "B1": B1, "A2": A2, "B2": B2}
+    built = build_cell(parse_cell_yaml(text, "tank.yaml"))
+    scenario = Scenario()
+    scenario.sections["parameters"]["Tank"] = {"high": high, "low": low}
+    result = run_cell(built, built.net, scenario, seconds=8.0, dt_ms=10, record=True)
+    tank = result.plant.instances["tnk1"]
+    watched = {"filling": (0, ">=", high, "full"), "draining": (0, "<=", low, "empty")}
+    ended_by = {e["t"]: e["event"] for e in tank.log}
+    for start, end, x0, mode, states in tank.segments:
+        if mode is None:
+            continue
+        index, op, level, event = watched[states[0]]
+        h, path = rk4_path(mode.A, mode.b, x0, end - start)
+        assert np.allclose(path[-1], mode.state_at(x0, end - start), atol=1e-6)  # the exact flow
+        holds = path[:, index] >= level + 1e-6 if op == ">=" else path[:, index] <= level - 1e-6
+        first = int(np.argmax(holds)) if holds.any() else None
+        assert first is None or first * h >= (end - start) - 2 * h, f"missed {event} in {start}-{end}"
+        if ended_by.get(round(end, 12)) == event:
+            assert abs(path[-1][index] - level) < 1e-6
+    times = [e["t"] for e in tank.log]
+    assert times == sorted(times)
+    engine = ReferenceEngine(built.net, dt_ms=10)
+    columns = TraceColumns.for_net(built.net)
+    replayed = []
+    for row in result.inputs:
+        record = engine.scan(row)
+        replayed.append((record.scan, record.marking, record.requests, record.faults))
+    assert trace_text(columns, [(k, *t) for k, t in enumerate(result.traces)]) == trace_text(columns, replayed)
+    assert result.summary["faults"] == 0

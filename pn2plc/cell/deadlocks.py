@@ -175,6 +175,12 @@ def task_owners(built: BuiltCell) -> dict:
     return {label: owners[label] for label in sorted(owners)}
 
 
+def explain_marking(built: BuiltCell, marked: list) -> Deadlock:
+    """A stalled marking (the names of its marked places) in the cell's words, without a sequence to it:
+    what a closed-loop run reports when its cell stops."""
+    return _Explainer(built).deadlock(-1, marked, [])
+
+
 class _Explainer:
     def __init__(self, built: BuiltCell):
         self.built = built

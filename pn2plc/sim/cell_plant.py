@@ -496,10 +496,9 @@ def _current_phases(phase_places: dict, marking) -> dict:
 
 def _describe(built, net, marking) -> dict:
     """The stalled marking in the cell's words (the explanation ``cell analyze`` gives a deadlock)."""
-    from pn2plc.cell.deadlocks import _Explainer
+    from pn2plc.cell.deadlocks import explain_marking
 
-    marked = [p.name for p, m in zip(net.places, marking) if m > 0]
-    found = _Explainer(built).deadlock(-1, marked, [])
+    found = explain_marking(built, [p.name for p, m in zip(net.places, marking) if m > 0])
     out = found.to_dict()
     for key in ("sequence", "service_events"):  # a run has no shortest sequence: its own is the trace
         out.pop(key, None)

@@ -28,8 +28,19 @@ them); TOD + TIME past midnight is not wrapped to 24 h. A STRING keeps its text,
 The runtime knows IEC code only; it never imports the Petri-net layers of pn2plc.
 """
 
+from importlib import import_module
+
 from pn2plc.st.errors import StError, StWarning
-from pn2plc.st.loader import load_project, load_project_text
-from pn2plc.st.runtime import CompiledProject, Runtime
 
 __all__ = ["load_project", "load_project_text", "Runtime", "StError", "StWarning", "CompiledProject"]
+
+# The loader and the runtime are imported on first use: the code generator reads the shipped
+# library with the parser alone, and every generate would otherwise load the whole runtime.
+_LAZY = {"load_project": "pn2plc.st.loader", "load_project_text": "pn2plc.st.loader",
+         "Runtime": "pn2plc.st.runtime", "CompiledProject": "pn2plc.st.runtime"}
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        return getattr(import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'pn2plc.st' has no attribute '{name}'")

@@ -57,6 +57,7 @@ class FbInterface:
     instances: list = field(default_factory=list)  # IEC names of the instances of this type
     inputs: dict = field(default_factory=dict)  # PIN (upper case) -> Pin, VAR_IN_OUT pins (kind in_out) too
     outputs: dict = field(default_factory=dict)  # PIN (upper case) -> Pin
+    variant_of: str | None = None  # the net's FB type this one repeats for another bound type
 
 
 def external_interfaces(plan: NetPlan) -> list[FbInterface]:
@@ -73,7 +74,7 @@ def external_interfaces(plan: NetPlan) -> list[FbInterface]:
     for inst in plan.instances:
         if not inst.external:
             continue
-        fb = found.setdefault(inst.type.upper(), FbInterface(inst.type))
+        fb = found.setdefault(inst.type.upper(), FbInterface(inst.type, variant_of=inst.variant_of))
         fb.instances.append(inst.name)
         element = f"instance '{inst.original}'"
         for pin, request in inst.requests:
@@ -181,6 +182,9 @@ def interface_lines(interfaces: list[FbInterface]) -> list[str]:
     lines = ["External FB types: not generated; the project must provide them with at least these pins."]
     for fb in interfaces:
         lines.append(f"  FUNCTION_BLOCK {fb.type} (instances {', '.join(fb.instances)})")
+        if fb.variant_of:
+            lines.append(f"    the same FB as {fb.variant_of} for a different bound type: no inheritance here, a "
+                         f"VAR_IN_OUT takes one type")
         for kind, pins in sections(fb):
             for pin in pins.values():
                 lines += textwrap.wrap(pin.text(kind), WIDTH, initial_indent="    ", subsequent_indent="        ",

@@ -174,17 +174,20 @@ def test_the_reader_finds_a_call_that_omits_the_in_out_argument(in_out_target, t
     assert missing_in_outs(mutant) == [(project.plan.program, "EMP4", "SILO_IO")]
 
 
-def test_a_pin_bound_to_instances_of_two_types_is_refused_where_there_is_no_extends(in_out_target):
+def test_a_pin_bound_to_instances_of_two_types_gets_an_fb_type_per_bound_type_without_extends(in_out_target):
     """The silo net binds FILLING's silo to S1 (SILO) and to S2 (SILO_WITH_MIXER_AND_HEATER): one
-    VAR_IN_OUT cannot take both in ed. 2."""
+    VAR_IN_OUT cannot take both in ed. 2, so FIL2..FIL4 are FILLING_SILO_WITH_MIXER_AND_HEATERs, whose
+    ed. 2 stand-in in the file takes that type (see test_codegen_bound_type_variants.py)."""
     net = supervised(load_net(str(SILOS)))
-    with pytest.raises(ModelError) as caught:
-        generate(net, target=in_out_target, style="flat")
-    error = caught.value
-    assert error.element == "instance 'FIL2'" and error.key == ("silo",)
-    assert "VAR_IN_OUT SILO_IO of FILLING" in error.message
-    assert "FIL1 binds it to S1 (SILO)" in error.message
-    assert "FIL2 to S2 (SILO_WITH_MIXER_AND_HEATER)" in error.message
+    project = generate(net, target=in_out_target, style="flat")
+    (_name, data), = project.files.items()
+    pous = read_back(data.decode())
+    assert pous["FILLING"]["sections"]["VAR_IN_OUT"] == {"SILO_IO": "SILO"}
+    assert pous["FILLING_SILO_WITH_MIXER_AND_HEATER"]["sections"]["VAR_IN_OUT"] == {
+        "SILO_IO": "SILO_WITH_MIXER_AND_HEATER"}
+    declared = pous[project.plan.program]["sections"]["VAR"]
+    assert declared["FIL1"] == "FILLING" and declared["FIL2"] == "FILLING_SILO_WITH_MIXER_AND_HEATER"
+    assert missing_in_outs(data.decode()) == []
 
 
 def test_the_pointer_targets_keep_their_pointer_pins():
@@ -213,16 +216,19 @@ def test_the_in_out_form_runs_in_the_embedded_runtime_as_the_reference(in_out_ta
     assert result.passed, result.divergence.describe(net)
 
 
-def test_generate_locates_the_refusal_on_the_binding_and_writes_nothing(in_out_target, tmp_path, capsys):
+def test_generate_locates_the_refusal_on_the_instance_and_writes_nothing(in_out_target, tmp_path, capsys):
+    """An instance the program calls without the binding its FB type has (the VALVE net below)."""
     from pn2plc.cli import main
 
+    path = tmp_path / "valves.yaml"
+    path.write_text("name: valves\nplaces:\n  - {name: idle, marking: 1}\n  - {name: open}\ntransitions:\n"
+                    "  - {name: OPEN, pre: {idle: 1}, post: {open: 1}, request: V1.REQ}\n"
+                    "  - {name: DONE, kind: uncontrollable, event: V1.OK, pre: {open: 1}, post: {idle: 1}}\n"
+                    "instances:\n  T1: {type: TANK}\n  V1: {type: VALVE, tank: T1}\n  V2: {type: VALVE, call: always}\n")
     out = tmp_path / "out"
-    assert main(["generate", str(SILOS), "--target", in_out_target, "-o", str(out)]) == 2
+    assert main(["generate", str(path), "--target", in_out_target, "-o", str(out)]) == 2
     err = capsys.readouterr().err.strip()
-    lines = SILOS.read_text().splitlines()
-    line = next(k for k, text in enumerate(lines, 1) if text.strip().startswith("FIL2:"))
-    column = lines[line - 1].index("silo: S2") + len("silo: ") + 1
-    assert err.startswith(f"pn2plc: {SILOS}:{line}:{column}: instance 'FIL2': 'silo: S2': ")
+    assert err.startswith(f"pn2plc: {path}:") and "instance 'V2': VALVE has the VAR_IN_OUT TANK_IO" in err
     assert len(err.splitlines()) == 1 and not out.exists()
 
 

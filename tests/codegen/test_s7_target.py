@@ -32,10 +32,10 @@ SILOS = ROOT / "examples" / "silos" / "net.yaml"
 
 
 def silos_of_one_type(tmp_path):
-    """The supervised silo net with every silo a SILO_WITH_MIXER_AND_HEATER: without EXTENDS, the
-    VAR_IN_OUT of an FB type has one type, so FIL1 (on the plain SILO S1) and FIL2 (on S2) cannot
-    share FILLING (the planning refuses it, see test_silo_example_is_refused_with_the_reason). The
-    service types are renamed, as the shipped library's FILLING works on SILO."""
+    """The supervised silo net with every silo a SILO_WITH_MIXER_AND_HEATER, so that each service FB
+    type is declared once (the example itself declares FILLING and EMPTYING once per bound type, see
+    test_codegen_bound_type_variants.py). The service types are renamed, as the shipped library's
+    FILLING works on SILO."""
     text = SILOS.read_text().replace("{type: SILO}", "{type: SILO_WITH_MIXER_AND_HEATER}")
     for old, new in {"FILLING": "FILL_SVC", "EMPTYING": "EMPTY_SVC", "HEATING": "HEAT_SVC",
                      "MIXING": "MIX_SVC"}.items():
@@ -212,9 +212,14 @@ def test_structured_initialisers_become_member_paths(initial, want):
     assert start_values("X", initial) == want
 
 
-def test_silo_example_is_refused_with_the_reason():
-    with pytest.raises(Pn2plcError, match="has no EXTENDS"):
-        generate(supervised(load_net(str(SILOS))), target="s7", style="flat")
+def test_silo_example_declares_an_fb_type_per_bound_type():
+    """SCL has no EXTENDS: FIL1 (on the SILO S1) is a FILLING, FIL2 (on S2, a
+    SILO_WITH_MIXER_AND_HEATER) a FILLING_SILO_WITH_MIXER_AND_HEATER."""
+    project, files = s7_files(supervised(load_net(str(SILOS))))
+    sections = dict(fb_layout(read_blocks(files["SILOS_COORDINATION.scl"])["SILOS_COORDINATION"][1])["sections"])
+    assert sections["VAR"]["FIL1"] == '"FILLING"' and sections["VAR"]["FIL2"] == '"FILLING_SILO_WITH_MIXER_AND_HEATER"'
+    assert sections["VAR"]["HEA2"] == '"HEATING"'
+    assert {"SILOS_COORDINATION.scl", "SILOS_COORDINATION_CYCLE.scl", "SILOS_COORDINATION_DB.db"} <= set(files)
 
 
 def test_oop_style_is_refused():
@@ -280,8 +285,7 @@ def test_random_nets_run_trace_identical(case):
 def test_verify_command_line(tmp_path, capsys):
     net = tmp_path / "net.yaml"
     net.write_text(SILOS.read_text())
-    assert main(["verify", str(net), "--target", "s7", "--runs", "1", "--scans", "20"]) == 2
-    assert "has no EXTENDS" in capsys.readouterr().err
+    assert main(["verify", str(net), "--target", "s7", "--runs", "1", "--scans", "20"]) == 0
     out = tmp_path / "out"
     one = silos_of_one_type(tmp_path)  # writes tmp_path/net.yaml again, of one silo type
     assert one is not None

@@ -18,7 +18,10 @@ The user adds the files under "External source files > Add new external file" an
 Flat style only (SCL has no methods, interfaces or EXTENDS), and no pointers: an instance
 bound to another (``FIL1: {silo: S1}``) gets the bound instance as a VAR_IN_OUT at each call
 (``bindings = "in_out"``), as an S7 programmer passes a multi-instance to the FB that works
-on it. The service FB types are external: the program's header lists them; TIA Portal's
+on it. A VAR_IN_OUT has one type and SCL no EXTENDS, so an FB type whose instances bind
+instances of different types is declared once per bound type (``FILLING`` for the SILO,
+``FILLING_SILO_WITH_MIXER_AND_HEATER`` for the others: pn2plc.codegen.bound_type_variants),
+and the user provides both blocks. The service FB types are external: the program's header lists them; TIA Portal's
 "Generate blocks from source" needs them in the project first.
 """
 
@@ -159,10 +162,18 @@ class S7(Target):
 
     @classmethod
     def warnings(cls, plan) -> tuple:
-        """The block names the target adds are held to the identifier limit too."""
-        return tuple(f"block name {name} is longer than {cls.identifier_limit} characters, the limit TIA Portal "
-                     f"documents" for role, name in cls.names(plan).items()
-                     if role != "fb" and len(name) > cls.identifier_limit)
+        """The block names the target adds are held to the identifier limit too; FB types declared
+        once per bound type are named, since the user's project must provide each of them."""
+        said = [f"block name {name} is longer than {cls.identifier_limit} characters, the limit TIA Portal "
+                f"documents" for role, name in cls.names(plan).items()
+                if role != "fb" and len(name) > cls.identifier_limit]
+        variants = {inst.type: inst.variant_of for inst in plan.instances if inst.variant_of}
+        if variants:
+            said.append(f"SCL has no inheritance and a VAR_IN_OUT takes one FB type, so FB types bound to instances "
+                        f"of different types are declared once per bound type: "
+                        f"{', '.join(f'{name} (the same FB as {of})' for name, of in variants.items())}; "
+                        f"the project must provide each of these blocks too")
+        return tuple(said)
 
     @classmethod
     def mapping_extra(cls, plan, options) -> dict:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from pn2plc.codegen.bound_type_variants import split_by_bound_type
 from pn2plc.codegen.fb_pins import FbPins, has_pin, in_out_pin
 from pn2plc.codegen.literals import LiteralError, parameter_literal
 from pn2plc.codegen.names import Namer, comment_text, is_valid_identifier, sanitize
@@ -72,6 +73,8 @@ class InstancePlan:
     #                                              at every call; targets whose bindings are in_out)
     requests: list = field(default_factory=list)  # [(pin, request variable)]
     call: str = "event"  # event | always | never
+    variant_of: str | None = None  # the net's FB type, when the instance is declared with a variant of it for
+    #                                another bound type (bound_type_variants: in_out bindings without EXTENDS)
     has_nservices: bool = True
     external: bool = True
     literals: dict = field(default_factory=dict)  # parameter pin -> Literal (its IEC type for the FB contract)
@@ -253,7 +256,7 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
     inst_names: dict[str, str] = {original: namer.unique(original, "FB") for original in instances_spec}
     # project-scope names an FB's pin may not take (ed. 2 compilers such as matiec refuse SILO : SILO)
     scope_names = frozenset(name.upper() for name in (*fb_types, prog, *LIBRARY_NAMES, *target.reserved))
-    bound_types: dict[tuple, tuple] = {}  # (FB type, VAR_IN_OUT pin) -> (instance, bound instance, its type, key)
+    bound_types: dict[tuple, tuple] = {}  # (FB type, VAR_IN_OUT pin) -> (first instance, bound instance, key)
 
     n_t = len(net.transitions)
 
@@ -378,8 +381,7 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
                                      f"bindings are VAR_IN_OUT)", element=element, key=(key,))
                 if in_out:
                     pin = in_out_pin(key, scope_names)
-                    _check_one_bound_type(bound_types, target, fb_type, pin, original, value,
-                                          _type_of(instances_spec[value]), key)
+                    bound_types.setdefault((fb_type.upper(), pin.upper()), (original, value, key))
                 else:
                     pin = pin_map.get(key) or (key if key.isupper() else "PT" + key.upper())
                 if lib is not None and not has_pin(lib["inputs"], pin):
@@ -433,6 +435,9 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
 
     if in_out:
         _check_in_outs_passed(instances, bound_types)
+        if not target.oop:  # a VAR_IN_OUT has one type and no derived one passes for it
+            split_by_bound_type(instances, namer, target.identifier_limit,
+                                taken=[lit.type for inst in instances for lit in inst.literals.values() if lit.is_enum])
 
     mtype, limit, guard = marking_type_for(net, bounds)
 
@@ -482,26 +487,13 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
         pointer_type=target.pointer_type, scalar_timers=target.scalar_timers(), switched=frozenset(p for p in range(len(net.places)) if is_switched(net, p)))
 
 
-def _check_one_bound_type(bound_types: dict, target, fb_type: str, pin: str, original: str, value: str,
-                          value_type: str, key: str) -> None:
-    """A VAR_IN_OUT has one type: instances of one FB type bind its pin to instances of one type,
-    unless the target has EXTENDS (a derived instance passes for its base there)."""
-    first = bound_types.setdefault((fb_type.upper(), pin.upper()), (original, value, value_type, key))
-    if target.oop or first[2].upper() == value_type.upper():
-        return
-    raise ModelError(f"'{key}: {value}': the {target.name} target passes the bound instance as VAR_IN_OUT "
-                     f"{pin} of {fb_type}, which has one type, but {first[0]} binds it to {first[1]} "
-                     f"({first[2]}) and {original} to {value} ({value_type}) and the target has no EXTENDS: "
-                     f"give the bound instances one FB type", element=f"instance '{original}'", key=(key,))
-
-
 def _check_in_outs_passed(instances, bound_types: dict) -> None:
     """IEC 61131-3 wants a VAR_IN_OUT at every call: an instance the program calls passes each
     VAR_IN_OUT of its FB type, so it binds every pin another instance of the type binds."""
     for inst in instances:
         if inst.call == "never":
             continue
-        for (fb_type, pin), (other, value, _type, key) in bound_types.items():
+        for (fb_type, pin), (other, value, key) in bound_types.items():
             if fb_type == inst.type.upper() and not any(p.upper() == pin for p in inst.in_outs):
                 raise ModelError(f"{inst.type} has the VAR_IN_OUT {pin} ('{key}: {value}' of {other}), which "
                                  f"every call must pass, and the program calls {inst.original} (call: {inst.call}): "

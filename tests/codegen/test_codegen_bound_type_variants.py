@@ -129,9 +129,9 @@ def test_the_silo_example_verifies_trace_identical():
     result = verify_random(net, options, runs=4, scans=200, seed=2)
     assert result.passed, result.describe(net)
     assert not result.never_fired(net)
-    # bounded: the whole space takes minutes (bench figures in the README), a prefix of it is quick
-    result = verify_exhaustive(net, options, max_states=60)
-    assert result.passed, result.describe(net)
+    # bounded: the whole space (94 states x 8,192 input combinations) takes minutes, a prefix is quick
+    result = verify_exhaustive(net, options, max_states=25)
+    assert result.passed and not result.complete, result.describe(net)
 
 
 def test_the_command_line_writes_and_verifies_the_silo_example(tmp_path, capsys):

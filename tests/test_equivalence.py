@@ -93,7 +93,7 @@ def test_dropped_marking_update_is_caught(tmp_path):
     text = program.read_text()
     assert cli("verify", SILOS / "net.yaml", "--artefact", out, "--runs", "2").returncode == 0
     # drop the marking update that puts a token into S1_emptied (place 7)
-    program.write_text(text.replace("M[7] := M[7] + 1;", ";", 1))
+    program.write_text(text.replace("Marking.S1_emptied := Marking.S1_emptied + 1;", ";", 1))
     done = cli("verify", SILOS / "net.yaml", "--artefact", out, "--runs", "2", "--junit", tmp_path / "j.xml")
     assert done.returncode == 3
     assert "DIVERGES" in done.stdout and "S1_emptied: reference 1, emitted 0" in done.stdout

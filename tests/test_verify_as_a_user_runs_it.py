@@ -206,7 +206,7 @@ def test_a_random_divergence_writes_a_counterexample_that_simulate_replays(tmp_p
     out = tmp_path / "silos"
     assert cli("generate", SILOS, "-o", out, "--target", "st", "--style", "flat").returncode == 0
     program = out / "SILOS_COORDINATION.st"
-    program.write_text(program.read_text().replace("M[7] := M[7] + 1;", ";", 1))  # S1_emptied never filled
+    program.write_text(program.read_text().replace("Marking.S1_emptied := Marking.S1_emptied + 1;", ";", 1))  # S1_emptied never filled
     reports = tmp_path / "reports"
     done = cli("verify", SILOS, "--artefact", out, "--runs", "2", "--junit", reports / "j.xml")
     assert done.returncode == 3, done.stderr
@@ -224,8 +224,8 @@ def test_an_exhaustive_divergence_writes_a_counterexample_that_simulate_replays(
     program = out / "CHAIN_COORDINATION.st"
     text = program.read_text()
     block = re.search(r"\(\* t3 E3 .*?END_IF;", text, re.S)
-    assert block and "M[4] := M[4] + 1;" in block.group(0)
-    tampered = block.group(0).replace("M[4] := M[4] + 1;", ";")  # E3 loses its token
+    assert block and "Marking.p3 := Marking.p3 + 1;" in block.group(0)
+    tampered = block.group(0).replace("Marking.p3 := Marking.p3 + 1;", ";")  # E3 loses its token
     program.write_text(text[:block.start()] + tampered + text[block.end():])
     inputs = tmp_path / "cex" / "mine.csv"
     done = cli("verify", net, "--artefact", out, "--exhaustive", "--counterexample", inputs, cwd=tmp_path)
@@ -284,8 +284,8 @@ def test_a_divergence_on_a_standard_fb_event_replays_to_the_same_scan(tmp_path):
     program = out / "CELL_COORDINATION.st"
     text = program.read_text()
     done_block = re.search(r"\(\* t2 DONE .*?END_IF;", text, re.S)
-    assert done_block and "M[1] := M[1] + 1;" in done_block.group(0)
-    program.write_text(text[:done_block.start()] + done_block.group(0).replace("M[1] := M[1] + 1;", ";")
+    assert done_block and "Marking.idle := Marking.idle + 1;" in done_block.group(0)
+    program.write_text(text[:done_block.start()] + done_block.group(0).replace("Marking.idle := Marking.idle + 1;", ";")
                        + text[done_block.end():])  # DONE loses the token it gives back
     inputs = tmp_path / "cex.csv"
     done = cli("verify", net, "--artefact", out, "--runs", "3", "--counterexample", inputs)

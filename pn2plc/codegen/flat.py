@@ -1,6 +1,7 @@
-"""``--style flat`` (thesis section 5.3.4, made conflict-safe): a marking array
-``M``, inline enabling tests and firings, portable IEC 61131-3 (no OOP, no
-pointers). Firing is sequential against the current marking, as the scan
+"""``--style flat`` (thesis section 5.3.4, made conflict-safe): the marking is the
+program's output ``Marking``, one STRUCT member per place (``Marking.S3_filling``),
+read and written by name; inline enabling tests and firings, portable IEC 61131-3
+(no OOP, no pointers). Firing is sequential against the current marking, as the scan
 contract demands, not the thesis' all-at-once update."""
 
 from __future__ import annotations
@@ -17,8 +18,8 @@ BOOL = iec.Elementary("BOOL")
 class FlatStyle:
     name = "flat"
 
-    def marking(self, p: int) -> str:
-        return f"M[{p + 1}]"
+    def marking(self, plan: NetPlan, p: int) -> str:
+        return f"Marking.{plan.watch.places[p]}"
 
     def candidate(self, plan: NetPlan, t: int) -> str:
         return f"PN_CAND[{t + 1}]"
@@ -26,7 +27,7 @@ class FlatStyle:
     def enabled(self, plan: NetPlan, t: int) -> str:
         terms = []
         for p, w in plan.net.pre_arcs[t]:
-            test = f"({self.marking(p)} >= {w})"
+            test = f"({self.marking(plan, p)} >= {w})"
             if p in plan.switched:
                 test = f"({test} OR NOT {plan.sources[plan.switch_source[p]].expr})"
             terms.append(test)
@@ -36,7 +37,7 @@ class FlatStyle:
         """The positive opposite of :meth:`enabled`: some input place lacks tokens."""
         terms = []
         for p, w in plan.net.pre_arcs[t]:
-            test = f"({self.marking(p)} < {w})"
+            test = f"({self.marking(plan, p)} < {w})"
             if p in plan.switched:
                 test = f"({test} AND {plan.sources[plan.switch_source[p]].expr})"
             terms.append(test)
@@ -62,11 +63,11 @@ class FlatStyle:
         if plan.overflow_guard:
             for p, d in changes:
                 if d > 0:
-                    guard.append(f"({self.marking(p)} > {plan.marking_limit - d})")
+                    guard.append(f"({self.marking(plan, p)} > {plan.marking_limit - d})")
                 elif p in plan.switched:
-                    guard.append(f"({self.marking(p)} < {-plan.marking_limit - d})")
+                    guard.append(f"({self.marking(plan, p)} < {-plan.marking_limit - d})")
         firing = [Assign(m, f"{m} {'+' if d > 0 else '-'} {abs(d)}", element=(("place", p),))
-                  for p, d in changes for m in (self.marking(p),)]
+                  for p, d in changes for m in (self.marking(plan, p),)]
         firing += after
         if not guard:
             return [Here((("fire", t),)), *firing]
@@ -77,20 +78,15 @@ class FlatStyle:
     def variables(self, plan: NetPlan) -> dict:
         """Variable lists specific to this style, by list kind."""
         net = plan.net
-        mtype = iec.Elementary(plan.marking_type)
-        n_p = max(1, len(net.places))
-        m0 = [p.marking for p in net.places] or [0]
         n_t = max(1, len(net.transitions))
         armed = ["FALSE" if (t.kind == "uncontrollable" and t.edge == "rising") else "TRUE"
                  for t in net.transitions] or ["FALSE"]
-        outputs = [iec.Variable("M", iec.Array(((1, n_p),), mtype), run_length(m0),
-                                "marking, in the declaration order of the places")]
         local = [iec.Variable("PN_CAND", iec.Array(((1, n_t),), BOOL), run_length(armed),
                               "candidate flags: evaluate this transition in this scan")]
         for name, size, init in flag_declarations(plan):
             vtype = BOOL if size is None else iec.Array(((1, size),), BOOL)
             local.append(iec.Variable(name, vtype, init))
-        return {"VAR_OUTPUT": outputs, "VAR": local}
+        return {"VAR": local}
 
     def preamble(self, plan: NetPlan) -> list:
         return []
@@ -108,4 +104,4 @@ class FlatStyle:
                 for t, k in plan.timer_index.items()]
 
     def place_path(self, plan: NetPlan, p: int) -> str:
-        return self.marking(p)
+        return self.marking(plan, p)

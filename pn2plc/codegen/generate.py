@@ -13,13 +13,13 @@ input -> same bytes)::
     inputs             [{name: IEC VAR_INPUT, original: net name}] (signals, guards, switches)
     fault_count, overflow   output variable names
     alloc_fault        (alloc dynamic only) the BOOL output PN_ALLOC_FAULT: __NEW failed, no scan runs
-    places     {name: {index, marking: readable path (M[i] | places[i].MARKING), kind,
+    places     {name: {index, marking: where its marking is read (Marking.<member>), kind,
                        switch?: input, lines: [body lines of statements that change it]}}
     transitions {name: {index, kind, priority, candidate: flag path,
                         lines: {evaluate, fire, fault?},
                         controllable:   request (variable), request_is_output, drives [INST.PIN],
                                         guard? {origin: input|fb_output, path}
-                        uncontrollable: edge, fault (FAULT[k]), signal {origin, path}
+                        uncontrollable: edge, fault (Faults.<member>), signal {origin, path}
                         timed:          delay_ms, timer (PN_TMR[k]; PN_TMR_k on the plcopen target)}}
     instances  {name: {name: IEC name, type, external, call: event|always|never, line}}
     configuration  (iec, plcopen) {configuration, resource, task, instance, interval}: the names of
@@ -27,7 +27,7 @@ input -> same bytes)::
     stand_ins  (iec) the types the file declares as interface-only stand-ins of external FB types
 
 A harness drives ``inputs`` by name, overwrites ``signal.path`` of FB-driven
-events before each scan, and reads markings, requests and FAULT flags by path.
+events before each scan, and reads markings, requests and fault flags by path.
 """
 
 from __future__ import annotations
@@ -43,7 +43,7 @@ from pn2plc.codegen import targets
 from pn2plc.codegen.names import comment_text, file_stem, too_long
 from pn2plc.codegen.oop import ALLOC_FAULT
 from pn2plc.codegen.plan import NetPlan, plan_net
-from pn2plc.codegen.program import build_program
+from pn2plc.codegen.program import build_program, watch_types
 from pn2plc.errors import ModelError, Pn2plcError
 from pn2plc.source_date import source_date
 
@@ -182,6 +182,7 @@ def build_project(net, options: GenerateOptions) -> tuple[iec.Project, NetPlan, 
         style = OopStyle(options.alloc)
         data_types, pous = runtime_units(plan)
     program, mapping = build_program(plan, style, header, target.printer())
+    data_types = watch_types(plan) + tuple(data_types)  # the Marking and Faults outputs' STRUCTs
     # FB types of the instances that the library ships go into the project too.
     from pn2plc.codegen.library import units_for
 

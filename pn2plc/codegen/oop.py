@@ -10,6 +10,10 @@ scan, as the thesis does, and raises the output PN_ALLOC_FAULT if the heap is
 exhausted (the program then does nothing, and an HMI can show why).
 A switchable monitor's enabling arcs carry a GATE pointer to the switch input,
 so they restrict only while it is TRUE; its firing arcs always apply.
+
+The places are internal (PN_PLACES); what a watch window or an HMI reads is the
+program's output ``Marking``, one member per place, which a firing updates for the
+places it changes.
 """
 
 from __future__ import annotations
@@ -65,11 +69,13 @@ class OopStyle:
         return [Call(f"PN_TRANSITIONS[{t + 1}].markCandidate")]
 
     def fire(self, plan: NetPlan, t: int, after) -> list:
-        """The firing of t (tagged fire, and place for each marking it changes), then ``after``."""
-        tags = (("fire", t),) + tuple(("place", p) for p, _d in plan.net.change_arcs[t])
-        return [if_else(f"PN_TRANSITIONS[{t + 1}].fire()", after,
+        """The firing of t (tagged fire; each copy of a changed marking tagged place), then ``after``."""
+        # the places it changed, copied to the Marking output that a watch window shows by name
+        shown = [Assign(self.place_path(plan, p), f"PN_PLACES[{p + 1}].MARKING", element=(("place", p),))
+                 for p, _d in plan.net.change_arcs[t]]
+        return [if_else(f"PN_TRANSITIONS[{t + 1}].fire()", shown + list(after),
                         [Assign("OVERFLOW", "TRUE", "refused: a marking would overflow"),
-                         Assign("FAULT_COUNT", "FAULT_COUNT + 1")], element=tags)]
+                         Assign("FAULT_COUNT", "FAULT_COUNT + 1")], element=(("fire", t),))]
 
     def timer(self, plan: NetPlan, k: int) -> str:
         return timer_element(k)
@@ -78,7 +84,7 @@ class OopStyle:
         return timer_array(plan)
 
     def place_path(self, plan: NetPlan, p: int) -> str:
-        return f"places[{p + 1}].MARKING"
+        return f"Marking.{plan.watch.places[p]}"
 
     # --- arc tables ---------------------------------------------------------------
     def _tables(self, plan: NetPlan):
@@ -102,9 +108,10 @@ class OopStyle:
         arcs, links = self._tables(plan)
         plain = [a for a in arcs if a[3] != 3]
         n_a, n_l = max(1, len(plain)), max(1, len(links))
-        outputs = [iec.Variable("places", iec.Array(((1, n_p),), iec.Derived("PN_PLACE")), None,
-                                "the places; places[i].MARKING is the marking")]
-        local = [iec.Variable("PN_TRANSITIONS", iec.Array(((1, n_t),), iec.Derived("PN_TRANSITION")), None)]
+        outputs = []
+        local = [iec.Variable("PN_PLACES", iec.Array(((1, n_p),), iec.Derived("PN_PLACE")), None,
+                              "the places; Marking shows their markings by name"),
+                 iec.Variable("PN_TRANSITIONS", iec.Array(((1, n_t),), iec.Derived("PN_TRANSITION")), None)]
         for name, size, init in flag_declarations(plan):
             vtype = BOOL if size is None else iec.Array(((1, size),), BOOL)
             local.append(iec.Variable(name, vtype, init))
@@ -162,7 +169,7 @@ class OopStyle:
         first = [Assign("PN_READY", "TRUE")]
         if plan.net.places:
             first.append(For("PN_K", 1, len(plan.net.places), [
-                Call("places[PN_K].setInitialMarking",
+                Call("PN_PLACES[PN_K].setInitialMarking",
                      [("M0", "PN_M_INIT[PN_K]"), ("MAX_MARKING", str(plan.marking_limit))])]))
         if not static:
             first.append(Comment("link places and transitions from the constant tables"))
@@ -196,7 +203,7 @@ class OopStyle:
         static = self.alloc == "static"
         out = []
         if links:
-            out.append(For("PN_K", 1, len(net.places), [Call("places[PN_K].clearConsumers")]))
+            out.append(For("PN_K", 1, len(net.places), [Call("PN_PLACES[PN_K].clearConsumers")]))
         if net.transitions:
             out.append(For("PN_K", 1, len(net.transitions), [Case("PN_T_PHASE[PN_K]", [
                 (code, Call("PN_TRANSITIONS[PN_K].setArcs",
@@ -206,7 +213,7 @@ class OopStyle:
         if plain:
             body = [] if static else _allocate("PN_PA", "PN_ARC")
             parc = "ADR(PN_ARCS[PN_K])" if static else "PN_PA"
-            place = ("PPLACE", "ADR(places[PN_ARC_P[PN_K]])")
+            place = ("PPLACE", "ADR(PN_PLACES[PN_ARC_P[PN_K]])")
             body.append(if_("PN_ARC_KIND[PN_K] = 1", [
                 Call("PN_TRANSITIONS[PN_ARC_T[PN_K]].update",
                      [("PARC", parc), place, ("WEIGHT", "PN_ARC_W[PN_K]"), ("PGATE", "0")])],
@@ -222,12 +229,12 @@ class OopStyle:
             else:
                 out += _allocate("PN_PA", "PN_ARC")
                 parc = "PN_PA"
-            out.append(Call(f"PN_TRANSITIONS[{t + 1}].update", [("PARC", parc), ("PPLACE", f"ADR(places[{p + 1}])"),
+            out.append(Call(f"PN_TRANSITIONS[{t + 1}].update", [("PARC", parc), ("PPLACE", f"ADR(PN_PLACES[{p + 1}])"),
                                                                 ("WEIGHT", str(w)), ("PGATE", f"ADR({switch})")]))
         if links:
             body = [] if static else _allocate("PN_PL", "PN_LINK")
             plink = "ADR(PN_LINKS[PN_K])" if static else "PN_PL"
-            body.append(Call("places[PN_LINK_P[PN_K]].setArcs",
+            body.append(Call("PN_PLACES[PN_LINK_P[PN_K]].setArcs",
                              [("PLINK", plink), ("PTRANS", "ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]])")]))
             out.append(For("PN_K", 1, len(links), body))
         return out

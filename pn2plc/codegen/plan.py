@@ -28,14 +28,14 @@ DINT_MAX = 2147483647
 GROUP_SIZE = 32
 
 # The program's interface: the names engineers read and wire, kept short and unprefixed.
-PROGRAM_INTERFACE = ("M", "places", "FAULT", "FAULT_COUNT", "OVERFLOW")
+PROGRAM_INTERFACE = ("M", "places", "FAULT", "Marking", "Faults", "FAULT_COUNT", "OVERFLOW")
 # The program's own machinery carries the PN_ prefix, so it stays out of the net's way
 # (a net may well have a signal K or a request READY); net names yield to both.
 PROGRAM_INTERNAL = ("PN_K", "PN_CAND", "PN_MEM", "PN_TMR", "PN_TIMING", "PN_FAULT_PENDING",
                     "PN_CG_U", "PN_CG_T", "PN_CG_C", "PN_ANY_U", "PN_ANY_T", "PN_ANY_C",
                     "PN_TRANSITIONS", "PN_READY", "PN_LINKED_AT", "PN_ARCS", "PN_LINKS", "PN_PA", "PN_PL",
                     "PN_ALLOC_FAULT", "PN_M_INIT", "PN_T_PHASE", "PN_T_GROUP", "PN_T_ARMED", "PN_ARC_T", "PN_ARC_P",
-                    "PN_ARC_W", "PN_ARC_KIND", "PN_LINK_P", "PN_LINK_T", "PN_HOLD")
+                    "PN_ARC_W", "PN_ARC_KIND", "PN_LINK_P", "PN_LINK_T", "PN_HOLD", "PN_NO_FAULTS", "PN_PLACES")
 PROGRAM_RESERVED = PROGRAM_INTERFACE + PROGRAM_INTERNAL
 
 
@@ -83,6 +83,32 @@ class InstancePlan:
     releases: list = field(default_factory=list)  # standard FBs: outputs the net reads; one TRUE releases holds
 
 
+@dataclass(frozen=True)
+class WatchNames:
+    """What a watch window or an HMI reads by name: the program's outputs ``Marking`` (a STRUCT
+    ``marking_type`` with one member per place) and ``Faults`` (``faults_type``, one BOOL per
+    uncontrollable transition). The type names are project-scope names, unique against the
+    POUs, FB types and the program's variables; member names are unique within their STRUCT."""
+
+    marking_type: str
+    faults_type: str
+    places: tuple  # member of each place, in declaration order
+    faults: dict  # uncontrollable transition index -> member
+
+
+def watch_names(net, namer: Namer, scope_names, fault_index: dict) -> WatchNames:
+    base = sanitize(net.name.upper(), "NET")
+    marking_type = namer.unique(f"{base}_MARKING")
+    faults_type = namer.unique(f"{base}_FAULTS")
+    # a member never takes a project-scope name (ed. 2 compilers such as matiec refuse SILO : SILO)
+    reserved = tuple(scope_names) + (marking_type.upper(), faults_type.upper())
+    members = Namer(reserved)
+    places = tuple(members.unique(p.name, "P") for p in net.places)
+    members = Namer(reserved)
+    faults = {t: members.unique(net.transitions[t].name, "T") for t in fault_index}
+    return WatchNames(marking_type, faults_type, places, faults)
+
+
 @dataclass
 class NetPlan:
     net: object
@@ -115,6 +141,7 @@ class NetPlan:
     scalar_timers: bool = False  # flat style: PN_TMR_1, PN_TMR_2, ... instead of an ARRAY OF TON
     switched: frozenset = frozenset()  # indices of switchable monitor places
     hold_count: int = 0  # size of PN_HOLD: held request pins of standard FBs
+    watch: WatchNames = None  # the Marking and Faults outputs, by name
 
     def groups(self, phase: str) -> list:
         members = self.phases[phase]
@@ -483,7 +510,8 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
         request_is_output=request_is_output, request_pins=request_pins, fault_index=fault_index,
         instances=instances, marking_type=mtype, marking_limit=limit, overflow_guard=guard, phases=phases,
         group_of=group_of, consumers=consumers, timer_index=timer_index, on_rise=on_rise, on_fall=on_fall,
-        hold_count=hold_count, namer=namer, pointers_in_body=not target.pointer_initialisers,
+        hold_count=hold_count, namer=namer, watch=watch_names(net, namer, scope_names, fault_index),
+        pointers_in_body=not target.pointer_initialisers,
         pointer_type=target.pointer_type, scalar_timers=target.scalar_timers(), switched=frozenset(p for p in range(len(net.places)) if is_switched(net, p)))
 
 
@@ -505,5 +533,5 @@ def is_switched(net, p: int) -> bool:
     return place.kind == MONITOR and bool(place.switch)
 
 
-__all__ = ["NetPlan", "timer_name", "timer_names", "InstancePlan", "Source", "plan_net", "program_name", "marking_type_for", "is_switched",
+__all__ = ["NetPlan", "WatchNames", "timer_name", "timer_names", "InstancePlan", "Source", "plan_net", "program_name", "marking_type_for", "is_switched",
            "GROUP_SIZE", "PROGRAM_INTERFACE", "PROGRAM_INTERNAL", "PROGRAM_RESERVED"]

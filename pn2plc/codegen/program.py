@@ -7,7 +7,8 @@ from pn2plc import iec
 from pn2plc.codegen.names import comment_text
 from pn2plc.codegen.plan import NetPlan
 from pn2plc.codegen.printer import Lines, StPrinter
-from pn2plc.codegen.scan import line_recorder, pointer_bindings, scan_statements
+from pn2plc.codegen.scan import fault_flag, line_recorder, pointer_bindings, scan_statements
+from pn2plc.model import MONITOR, RISING
 
 BOOL = iec.Elementary("BOOL")
 
@@ -34,7 +35,7 @@ def _mapping_skeleton(plan: NetPlan, style) -> dict:
         elif t.kind == "uncontrollable":
             src = plan.sources[plan.signal_source[i]]
             entry["edge"] = t.edge
-            entry["fault"] = f"FAULT[{plan.fault_index[i]}]"
+            entry["fault"] = fault_flag(plan, i)
             entry["signal"] = {"origin": src.origin, "path": src.expr}
         else:
             entry["delay_ms"] = t.delay_ms
@@ -45,6 +46,37 @@ def _mapping_skeleton(plan: NetPlan, style) -> dict:
     watched = [s for s in range(len(plan.sources)) if plan.on_rise.get(s) or plan.on_fall.get(s)]
     return {"places": places, "transitions": transitions, "instances": instances,
             "_mem": {s: k + 1 for k, s in enumerate(watched)}}
+
+
+def watch_types(plan: NetPlan) -> tuple:
+    """The STRUCTs of the ``Marking`` and ``Faults`` outputs (none for a net without places or
+    without uncontrollable transitions: IEC has no empty STRUCT)."""
+    net, watch = plan.net, plan.watch
+    types = []
+    if net.places:
+        mtype = iec.Elementary(plan.marking_type)
+        members = tuple(iec.Variable(member, mtype, str(p.marking) if p.marking else None,
+                                     _member_comment(p.name, member, f"monitor of {p.constraint}"
+                                                     if p.kind == MONITOR else None))
+                        for p, member in zip(net.places, watch.places))
+        types.append(iec.StructType(watch.marking_type, members,
+                                    f"marking of each place of {comment_text(net.name)}, by name"))
+    if plan.fault_index:
+        members = []
+        for t, member in watch.faults.items():
+            tr = net.transitions[t]
+            note = None if tr.edge == RISING else "a level event: never TRUE"
+            members.append(iec.Variable(member, BOOL, None, _member_comment(tr.name, member, note)))
+        types.append(iec.StructType(watch.faults_type, tuple(members),
+                                    "one flag per uncontrollable transition: TRUE for one scan when its "
+                                    "rising event found it disabled"))
+    return tuple(types)
+
+
+def _member_comment(name: str, member: str, note: str | None) -> str | None:
+    parts = [name] if name != member else []
+    parts += [note] if note else []
+    return comment_text(": ".join(parts)) if parts else None
 
 
 def declaration_order(instances) -> list:
@@ -82,7 +114,11 @@ def build_program(plan: NetPlan, style, header: str, printer=StPrinter) -> tuple
     inputs = [iec.Variable(name, BOOL, None, comment_text(original) if original != name else None)
               for name, original in plan.inputs]
     svars = style.variables(plan)
-    outputs = list(svars.get("VAR_OUTPUT", []))
+    outputs = []
+    if net.places:
+        outputs.append(iec.Variable("Marking", iec.Derived(plan.watch.marking_type), None,
+                                    "the marking, one member per place"))
+    outputs += svars.get("VAR_OUTPUT", [])
     local = []
     for inst in declaration_order(plan.instances):
         local.append(iec.Variable(inst.name, iec.Derived(inst.type), inst.initial,
@@ -92,7 +128,7 @@ def build_program(plan: NetPlan, style, header: str, printer=StPrinter) -> tuple
         (outputs if plan.request_is_output[t] else local).append(iec.Variable(name, BOOL, None, comment))
     n_u = len(plan.fault_index)
     if n_u:
-        outputs.append(iec.Variable("FAULT", iec.Array(((1, n_u),), BOOL), None,
+        outputs.append(iec.Variable("Faults", iec.Derived(plan.watch.faults_type), None,
                                     "TRUE for one scan: a rising event found its transition disabled"))
     outputs.append(iec.Variable("FAULT_COUNT", iec.Elementary("UDINT"), None, "faults since start"))
     outputs.append(iec.Variable("OVERFLOW", BOOL, None, "latched: a firing was refused, a marking would overflow"))
@@ -110,6 +146,8 @@ def build_program(plan: NetPlan, style, header: str, printer=StPrinter) -> tuple
                                   "request pins of standard FBs held until the output the net reads"))
     if n_u:
         local.append(iec.Variable("PN_FAULT_PENDING", BOOL, None))
+        local.append(iec.Variable("PN_NO_FAULTS", iec.Derived(plan.watch.faults_type), None,
+                                  "all FALSE: ends the pulses of Faults in one assignment"))
     local.append(iec.Variable("PN_K", iec.Elementary("DINT")))
     lists = []
     if inputs:

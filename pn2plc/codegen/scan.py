@@ -47,6 +47,11 @@ def negated(condition: str) -> str:
     return f"NOT {condition}" if _OPERAND.fullmatch(condition) else f"NOT ({condition})"
 
 
+def fault_flag(plan: NetPlan, t: int) -> str:
+    """The BOOL that pulses when the rising event of t finds it disabled: a member of ``Faults``."""
+    return f"Faults.{plan.watch.faults[t]}"
+
+
 def group_flag(phase: str, group: int) -> str:
     return f"PN_CG_{phase}[{group}]"
 
@@ -84,11 +89,8 @@ def scan_statements(plan: NetPlan, style, mapping: dict):
 
     # --- 0. pulses of the previous scan ----------------------------------------
     if plan.fault_index:
-        yield Comment("0. FAULT flags are TRUE for one scan only")
-        n = len(plan.fault_index)
-        clear = [Assign("FAULT[1]", FALSE)] if n == 1 else \
-            [For("PN_K", 1, n, [Assign("FAULT[PN_K]", FALSE)])]  # matiec (6bb2c33) runs FOR k := 1 TO 1 zero times
-        yield if_("PN_FAULT_PENDING", [Assign("PN_FAULT_PENDING", FALSE), *clear])
+        yield Comment("0. Faults are TRUE for one scan only")
+        yield if_("PN_FAULT_PENDING", [Assign("PN_FAULT_PENDING", FALSE), Assign("Faults", "PN_NO_FAULTS")])
 
     # --- 1. events: change detection of every BOOL the net reads -----------------
     watched = [s for s in range(len(plan.sources)) if plan.on_rise.get(s) or plan.on_fall.get(s)]
@@ -179,7 +181,7 @@ def transition_statement(plan: NetPlan, style, t: int, phase: str, g: int, fired
         ], element=evaluate)
     if tr.kind == UNCONTROLLABLE and tr.edge == RISING:
         body = [if_else(style.enabled(plan, t), fired(t), [
-            Assign(f"FAULT[{plan.fault_index[t]}]", TRUE, element=(("fault", t),)),
+            Assign(fault_flag(plan, t), TRUE, element=(("fault", t),)),
             Assign("FAULT_COUNT", "FAULT_COUNT + 1"),
             Assign("PN_FAULT_PENDING", TRUE)], negation=style.disabled(plan, t))]
     elif tr.kind == UNCONTROLLABLE:  # level
@@ -259,5 +261,5 @@ def mark_statements(plan: NetPlan, targets, flag) -> list:
     return statements
 
 
-__all__ = ["Lines", "if_else", "negated", "scan_statements", "line_recorder", "pointer_bindings", "timer_array", "timer_element",
+__all__ = ["Lines", "if_else", "negated", "fault_flag", "scan_statements", "line_recorder", "pointer_bindings", "timer_array", "timer_element",
            "flag_declarations", "run_length", "mark_statements", "PHASE_NAMES"]

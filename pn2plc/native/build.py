@@ -89,10 +89,10 @@ def compile_project(project, net_paths, toolchain, folder: Path, dt_ms: int, opt
         raise Pn2plcError(f"matiec's iec2c warns about the emitted code: {_last_lines(messages)}", file=str(source))
     program_type, instance = _instance(c_dir / "VARIABLES.csv", project.mapping["program"])
     inputs, outputs = net_paths
-    bounds = _array_lower_bounds(text)
+    bounds, structs = _array_lower_bounds(text), _struct_variables(text)
     layout = Layout(program_type=program_type, instance=instance,
-                    inputs=tuple(c_path(instance, p, bounds) for p in inputs),
-                    outputs=tuple(c_path(instance, p, bounds) for p in outputs), dt_ns=dt_ms * 1_000_000)
+                    inputs=tuple(c_path(instance, p, bounds, structs) for p in inputs),
+                    outputs=tuple(c_path(instance, p, bounds, structs) for p in outputs), dt_ns=dt_ms * 1_000_000)
     # One translation unit: the configuration, its resources (each includes POUS.c) and the driver, so
     # that gcc reads matiec's large headers once, not three times.
     units = sorted(p for p in c_dir.glob("*.c") if p.name != "POUS.c")
@@ -112,10 +112,14 @@ def compile_project(project, net_paths, toolchain, folder: Path, dt_ms: int, opt
     return Build(binary=binary, layout=layout, source=source, warnings=warnings)
 
 
-def c_path(instance: str, path: str, lower_bounds: dict) -> str:
-    """``FIL1.FILLOK`` -> ``RES0__INST0.FIL1.FILLOK.value``; ``M[3]`` -> ``....M.value.table[3 - 1]``:
-    FB instances are plain struct members, variables are wrapped (flags, value), arrays hold a table."""
-    *instances, last = path.upper().split(".")
+def c_path(instance: str, path: str, lower_bounds: dict, structs=frozenset()) -> str:
+    """``FIL1.FILLOK`` -> ``RES0__INST0.FIL1.FILLOK.value``; ``M[3]`` -> ``....M.value.table[3 - 1]``;
+    ``Marking.idle`` -> ``....MARKING.value.IDLE``: FB instances are plain struct members, variables
+    are wrapped (flags, value), arrays hold a table, a STRUCT variable (``structs``) holds its members."""
+    parts = path.upper().split(".")
+    if len(parts) == 2 and parts[0] in structs and re.fullmatch(r"\w+", parts[1]):
+        return f"{instance}.{parts[0]}.value.{parts[1]}"
+    *instances, last = parts
     match = re.fullmatch(r"(\w+)(?:\[(-?\d+)\])?", last)
     if match is None or not all(re.fullmatch(r"\w+", p) for p in instances):
         raise Pn2plcError(f"cannot address {path!r} in the compiled program")
@@ -124,6 +128,13 @@ def c_path(instance: str, path: str, lower_bounds: dict) -> str:
     if index is not None:
         text += f".table[{int(index) - lower_bounds.get(name, 1)}]"
     return text
+
+
+def _struct_variables(text: str) -> frozenset:
+    """Upper-cased names of the variables declared with a STRUCT type of ``text``."""
+    types = {m.group(1).upper() for m in re.finditer(r"\b(\w+)\s*:\s*STRUCT\b", text, re.IGNORECASE)}
+    return frozenset(m.group(1).upper() for m in re.finditer(r"\b(\w+)\s*:\s*(\w+)\s*(?::=|;)", text)
+                     if m.group(2).upper() in types)
 
 
 def _array_lower_bounds(text: str) -> dict:

@@ -41,7 +41,8 @@ def test_the_runtime_reads_the_fault_as_an_output(tmp_path):
     assert healthy.sym.pous[healthy.program].vars[name].section == "VAR_OUTPUT"
     healthy.scan({"GO": True})
     assert healthy.read(name) is False
-    assert (healthy.read("places[1].MARKING"), healthy.read("places[2].MARKING")) == (0, 1)
+    assert (healthy.read("PN_PLACES[1].MARKING"), healthy.read("PN_PLACES[2].MARKING")) == (0, 1)
+    assert (healthy.read("Marking.idle"), healthy.read("Marking.busy")) == (0, 1)
 
 
 def test_a_full_heap_raises_the_output_and_nothing_fires(tmp_path):
@@ -53,4 +54,5 @@ def test_a_full_heap_raises_the_output_and_nothing_fires(tmp_path):
     for _ in range(3):
         broken.scan({"GO": True})
         assert broken.read(name) is True
-        assert (broken.read("places[1].MARKING"), broken.read("places[2].MARKING")) == (1, 0)
+        assert (broken.read("PN_PLACES[1].MARKING"), broken.read("PN_PLACES[2].MARKING")) == (1, 0)
+        assert (broken.read("Marking.idle"), broken.read("Marking.busy")) == (1, 0)

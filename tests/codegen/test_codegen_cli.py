@@ -17,8 +17,8 @@ def net_file(tmp_path):
 
 @pytest.mark.parametrize("target,style,expected", [
     ("codesys", None, ["press.xml"]), ("plcopen", None, ["press.xml"]),
-    ("st", "flat", ["PRESS_COORDINATION.st"]),
-    ("st", "oop", ["PRESS_COORDINATION.st", "PN_PLACE.st", "PN_TRANSITION.st", "PN_ARC.st", "PN_LINK.st",
+    ("st", "flat", ["PRESS_COORDINATION.st", "PRESS_MARKING.st", "PRESS_FAULTS.st"]),
+    ("st", "oop", ["PRESS_COORDINATION.st", "PRESS_MARKING.st", "PRESS_FAULTS.st", "PN_PLACE.st", "PN_TRANSITION.st", "PN_ARC.st", "PN_LINK.st",
                    "PN_MARKING.st"])])
 def test_generate_writes_code_mapping_report(net_file, tmp_path, capsys, target, style, expected):
     out = tmp_path / "out"

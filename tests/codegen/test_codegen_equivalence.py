@@ -221,7 +221,7 @@ def test_oop_relinks_after_an_online_change_and_keeps_the_marking(net_name):
         if k % 50 == 25:  # "online change": stale lists, sentinel says the data moved
             rt = emitted.runtime
             for p in range(1, len(net.places) + 1):
-                rt.write(f"places[{p}].CONSUMERS", None)
+                rt.write(f"PN_PLACES[{p}].CONSUMERS", None)
             for t in range(1, len(net.transitions) + 1):
                 rt.write(f"PN_TRANSITIONS[{t}].INPUTS", None)
                 rt.write(f"PN_TRANSITIONS[{t}].CHANGES", None)

@@ -13,11 +13,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from pn2plc.codegen import generate
+from pn2plc.codegen.names import is_valid_identifier
 from pn2plc.model import PetriNet, Place, Transition
 from pn2plc.st import ast as A
 from pn2plc.st.loader import load_project_text
 from tests.codegen.regen_golden import VARIANTS, cases
-from tests.strategies import nets
+from tests.strategies import nets, nets_with_traces
 
 ROUTES = (("codesys", "oop", "static"), ("plcopen", "flat", "static"), ("st", "flat", "static"),
           ("st", "oop", "static"), ("st", "oop", "dynamic"), ("iec", "flat", "static"))
@@ -84,7 +85,7 @@ def test_a_firing_that_changes_no_marking_is_a_negated_test():
         assert empty_thens(files) == [], (target, style, alloc)
         text = html.unescape(b"".join(files.values()).decode())
         if style == "flat":  # the positive form of "disabled", not NOT (...)
-            assert "IF (M[1] < 1) THEN" in text, target
+            assert "IF (Marking.p0 < 1) THEN" in text, target
         else:
             assert "IF NOT PN_TRANSITIONS[1].fire() THEN" in text
 
@@ -125,3 +126,111 @@ def test_the_st_files_say_the_header_once():
             for fname, text in texts.items():
                 load_project_text(text, fname)
     assert pointers > 10  # the silo project has many files
+
+
+# --- 4. the marking and the faults by name ------------------------------------------------------
+
+def declared_structs(files: dict) -> dict:
+    """{TYPE name: [member names]} of every STRUCT the emitted files declare (read by the parser,
+    which upper-cases names: IEC identifiers are case-insensitive)."""
+    structs = {}
+    for name, data in files.items():
+        if name.endswith((".st", ".xml")):
+            for type_name, decl in load_project_text(data.decode("utf-8"), name).types.items():
+                spec = getattr(decl, "spec", decl)
+                if isinstance(spec, A.StructSpec):
+                    structs[type_name] = [field.name for field in spec.fields]
+    return structs
+
+
+def program_outputs(files: dict, program: str) -> dict:
+    """{variable: type name} of the program's VAR_OUTPUT, read by the parser."""
+    for name, data in files.items():
+        if name.endswith((".st", ".xml")):
+            pous = load_project_text(data.decode("utf-8"), name).pous
+            if program.upper() in pous:
+                pou = pous[program.upper()]
+                return {d.name: getattr(d.type, "name", None) for d in pou.vars if d.section == "VAR_OUTPUT"}
+    raise AssertionError(f"no program {program}")
+
+
+def test_every_place_is_a_declared_member_of_the_marking_output():
+    for case_name, net, bounds in cases():
+        for target, style, alloc in ROUTES:
+            if target == "iec":
+                continue  # the iec target refuses both nets' pointer bindings (awkward_net covers it)
+            project = generate(net, target=target, style=style, alloc=alloc, bounds=bounds,
+                               creation_datetime="2000-01-01T00:00:00")
+            files, mapping = project.files, project.mapping
+            structs = declared_structs(files)
+            outputs = program_outputs(files, mapping["program"])
+            marking_type, faults_type = outputs["MARKING"], outputs["FAULTS"]
+            assert {marking_type, faults_type}.isdisjoint({p.upper() for p in load_pous(files)}), target
+            members = structs[marking_type]
+            assert len(members) == len(net.places) == len(set(members))
+            for place, member in zip(net.places, members):
+                assert mapping["places"][place.name]["marking"].upper() == f"MARKING.{member}"
+                assert is_valid_identifier(member)
+            unc = [t for t in net.transitions if t.kind == "uncontrollable"]
+            assert len(structs[faults_type]) == len(unc)
+            for t, member in zip(unc, structs[faults_type]):
+                assert mapping["transitions"][t.name]["fault"].upper() == f"FAULTS.{member}"
+            # the internals are not outputs: no marking array, no place instances
+            assert not {"M", "PLACES", "PN_PLACES", "FAULT"} & set(outputs), (target, style, sorted(outputs))
+
+
+def load_pous(files: dict) -> set:
+    names = set()
+    for name, data in files.items():
+        if name.endswith((".st", ".xml")):
+            names |= set(load_project_text(data.decode("utf-8"), name).pous)
+    return names
+
+
+def awkward_net():
+    """Place and transition names that are no IEC identifiers, or clash case-insensitively, or
+    with a keyword, the program's own variables or an FB type."""
+    return PetriNet("end if", [Place("S1 ready", 1), Place("s1_READY"), Place("END_IF"), Place("1st"),
+                               Place("Marking"), Place("END_IF_MARKING")], [
+        Transition("go", pre={"S1 ready": 1}, post={"s1_READY": 1}),
+        Transition("done", "uncontrollable", pre={"s1_READY": 1}, post={"END_IF": 1, "1st": 1}),
+        Transition("DONE", "uncontrollable", pre={"END_IF": 1}, post={"Marking": 1}, signal="d2"),
+        Transition("back", pre={"Marking": 1, "1st": 1}, post={"S1 ready": 1, "END_IF_MARKING": 1}),
+    ], instances={"F1": {"type": "END_IF_MARKING"}})
+
+
+def test_member_and_type_names_are_valid_and_collision_free():
+    net = awkward_net()
+    for target, style, alloc in ROUTES:
+        project = generate(net, target=target, style=style, alloc=alloc)
+        structs = declared_structs(project.files)
+        outputs = program_outputs(project.files, project.mapping["program"])
+        marking_type = outputs["MARKING"]
+        assert marking_type != "END_IF_MARKING"  # the FB type keeps its name; the STRUCT yields
+        members = structs[marking_type]
+        assert len({m.upper() for m in members}) == len(net.places)
+        assert all(is_valid_identifier(m) for m in members + structs[outputs["FAULTS"]])
+        assert len(set(structs[outputs["FAULTS"]])) == 2
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(nets_with_traces(max_places=5, max_transitions=6), st.sampled_from(ROUTES))
+def test_a_watch_of_the_marking_by_name_shows_the_reference_marking(case, route):
+    """Marking.<member> and Faults.<member>, the names the emitted declarations give, read in the
+    embedded runtime, equal the reference engine's marking and faults scan by scan."""
+    from pn2plc.equivalence import EmittedEngine
+    from pn2plc.semantics import ReferenceEngine
+
+    net, rows = case
+    target, style, alloc = route
+    project = generate(net, target=target, style=style, alloc=alloc)
+    structs = declared_structs(project.files)
+    outputs = program_outputs(project.files, project.mapping["program"])
+    places, faults = structs[outputs["MARKING"]], structs.get(outputs.get("FAULTS"), [])
+    engine, reference = EmittedEngine(net, project=project), ReferenceEngine(net, dt_ms=10)
+    read = engine.runtime.read
+    for k, row in enumerate(rows):
+        want = reference.scan(row)
+        engine.scan(row)
+        assert [read(f"Marking.{m}") for m in places] == list(want.marking), (k, route)
+        assert [read(f"Faults.{m}") for m in faults] == list(want.faults), (k, route)

@@ -64,7 +64,7 @@ def check_structure(project, interval: str = "T#10ms") -> None:
     units = re.findall(r"^(TYPE|FUNCTION_BLOCK|PROGRAM|CONFIGURATION)\b\s*(\w*)", code, re.M)
     kinds = "".join({"TYPE": "t", "FUNCTION_BLOCK": "f", "PROGRAM": "p", "CONFIGURATION": "c"}[k] for k, _n in units)
     assert re.fullmatch(r"t*f*pc", kinds), kinds
-    declared = {n.upper() for k, n in units if k == "FUNCTION_BLOCK"}
+    declared = {n.upper() for k, n in units if k in ("FUNCTION_BLOCK", "TYPE")}  # FB types, STRUCTs
     declared |= {m.upper() for m in re.findall(r"^\s+(\w+)\s*:\s*\(", code, re.M)}  # enumerated types
     assert units[-2] == ("PROGRAM", project.program)
     # Every type a declaration names is elementary, declared above, or a standard FB.

@@ -72,10 +72,12 @@ def test_flat_interface_conventions():
     assert m["transitions"]["start"]["drives"] == ["DRV1.REQ_RUN"]
     assert m["transitions"]["deliver"]["request_is_output"] is True
     assert m["transitions"]["start"]["guard"] == {"origin": "input", "path": "GO"}
-    assert m["places"]["idle"]["marking"] == "M[1]"
+    assert m["places"]["idle"]["marking"] == "Marking.idle"
     assert m["places"]["mon_power"]["switch"] == "POWER"
-    assert m["transitions"]["finish"]["fault"] == "FAULT[1]" and m["transitions"]["refill"]["fault"] == "FAULT[2]"
-    assert "M : ARRAY[1..6] OF DINT := [2, 3(0), 2(1)];" in text  # no bounds given: DINT
+    assert m["transitions"]["finish"]["fault"] == "Faults.finish" and m["transitions"]["refill"]["fault"] == "Faults.refill"
+    assert "Marking : CELL_MARKING;" in text
+    marking = p.files["CELL_MARKING.st"].decode()
+    assert "idle : DINT := 2;" in marking and "busy : DINT;" in marking  # no bounds given: DINT
     assert "DRV1 : DRIVE := (PTAXIS := ADR(AX1), SPEED := 1500);" in text
     assert "AX1 : AXIS;" in text
     assert "IF start OR (DRV1.NSERVICES > 0) THEN" in text and "DRV1(REQ_RUN := start);" in text
@@ -99,12 +101,11 @@ def test_mapping_lines_point_at_the_code():
             comment = lines[first + t["lines"]["evaluate"] - 3]
             assert f" {name} [" in comment
             fire = lines[first + t["lines"]["fire"] - 2]
-            assert ("M[" in fire) if style == "flat" else (".fire()" in fire or "OVERFLOW" in fire)
+            assert ("Marking." in fire) if style == "flat" else (".fire()" in fire or "OVERFLOW" in fire)
         for name, pl in p.mapping["places"].items():
             for ln in pl["lines"]:
                 text = lines[first + ln - 2]
-                if style == "flat":
-                    assert text.strip().startswith(pl["marking"] + " :=")
+                assert text.strip().startswith(pl["marking"] + " :=")  # oop: the copy into Marking
 
 
 def test_marking_type_from_bounds():
@@ -112,10 +113,11 @@ def test_marking_type_from_bounds():
     small = {p.name: 5 for p in net.places}
     p = generate(net, target="st", style="flat", bounds=small)
     text = p.files[f"{p.program}.st"].decode()
-    assert "OF INT :=" in text and "OVERFLOW := TRUE;  (* refused" not in text
+    assert "idle : INT := 2;" in p.files["CELL_MARKING.st"].decode() and "OVERFLOW := TRUE;  (* refused" not in text
     big = dict(small, idle=40000)
-    text = generate(net, target="st", style="flat", bounds=big).files["CELL_COORDINATION.st"].decode()
-    assert "OF DINT :=" in text and "(M[2] > 2147483646)" in text
+    files = generate(net, target="st", style="flat", bounds=big).files
+    text = files["CELL_COORDINATION.st"].decode()
+    assert "idle : DINT := 2;" in files["CELL_MARKING.st"].decode() and "(Marking.busy > 2147483646)" in text
     oop = generate(net, target="st", style="oop", bounds=small).files
     assert "TYPE PN_MARKING : INT;" in oop["PN_MARKING.st"].decode()
 

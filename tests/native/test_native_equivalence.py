@@ -172,7 +172,7 @@ def test_a_dropped_marking_update_fails_the_native_check(toolchain):
     project = generate(net, target="iec", style="flat")
     (name, data), = project.files.items()
     text = data.decode()
-    update = re.search(r"(M\[(\d+)\]) := \1 \+ 1;", text)
+    update = re.search(r"(Marking\.(\w+)) := \1 \+ 1;", text)
     assert update, "the emitted program has no marking update of the expected form"
     project.files[name] = text.replace(update.group(0), f"{update.group(1)} := {update.group(1)};", 1).encode()
     engine = NativeEngine(net, Options(target="iec", style="flat"), toolchain, project=project, opt=OPT)

@@ -21,6 +21,118 @@
   </contentHeader>
   <types>
     <dataTypes>
+      <dataType name="CELL_MARKING">
+        <baseType>
+          <struct>
+            <variable name="idle">
+              <type>
+                <DINT />
+              </type>
+              <initialValue>
+                <simpleValue value="2" />
+              </initialValue>
+            </variable>
+            <variable name="busy">
+              <type>
+                <DINT />
+              </type>
+            </variable>
+            <variable name="done">
+              <type>
+                <DINT />
+              </type>
+            </variable>
+            <variable name="stock">
+              <type>
+                <DINT />
+              </type>
+            </variable>
+            <variable name="mon_cap">
+              <type>
+                <DINT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+              <documentation>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> monitor of cap</xhtml>
+              </documentation>
+            </variable>
+            <variable name="mon_power">
+              <type>
+                <DINT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+              <documentation>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> monitor of power</xhtml>
+              </documentation>
+            </variable>
+          </struct>
+        </baseType>
+        <addData>
+          <data name="http://www.3s-software.com/plcopenxml/interfaceasplaintext" handleUnknown="implementation">
+            <InterfaceAsPlainText>
+              <xhtml xmlns="http://www.w3.org/1999/xhtml">(* marking of each place of cell, by name *)
+TYPE CELL_MARKING :
+STRUCT
+    idle : DINT := 2;
+    busy : DINT;
+    done : DINT;
+    stock : DINT;
+    mon_cap : DINT := 1; (* monitor of cap *)
+    mon_power : DINT := 1; (* monitor of power *)
+END_STRUCT;
+END_TYPE</xhtml>
+            </InterfaceAsPlainText>
+          </data>
+          <data name="http://www.3s-software.com/plcopenxml/objectid" handleUnknown="discard">
+            <ObjectId>c8516a66-e352-527a-8bcb-dba48c5f26b4</ObjectId>
+          </data>
+        </addData>
+        <documentation>
+          <xhtml xmlns="http://www.w3.org/1999/xhtml">marking of each place of cell, by name</xhtml>
+        </documentation>
+      </dataType>
+      <dataType name="CELL_FAULTS">
+        <baseType>
+          <struct>
+            <variable name="finish">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="refill">
+              <type>
+                <BOOL />
+              </type>
+              <documentation>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> a level event: never TRUE</xhtml>
+              </documentation>
+            </variable>
+          </struct>
+        </baseType>
+        <addData>
+          <data name="http://www.3s-software.com/plcopenxml/interfaceasplaintext" handleUnknown="implementation">
+            <InterfaceAsPlainText>
+              <xhtml xmlns="http://www.w3.org/1999/xhtml">(* one flag per uncontrollable transition: TRUE for one scan when its rising event found it disabled *)
+TYPE CELL_FAULTS :
+STRUCT
+    finish : BOOL;
+    refill : BOOL; (* a level event: never TRUE *)
+END_STRUCT;
+END_TYPE</xhtml>
+            </InterfaceAsPlainText>
+          </data>
+          <data name="http://www.3s-software.com/plcopenxml/objectid" handleUnknown="discard">
+            <ObjectId>8d9a6832-264f-57a2-8b7e-864943c2e93e</ObjectId>
+          </data>
+        </addData>
+        <documentation>
+          <xhtml xmlns="http://www.w3.org/1999/xhtml">one flag per uncontrollable transition: TRUE for one scan when its rising event found it disabled</xhtml>
+        </documentation>
+      </dataType>
       <dataType name="PN_MARKING">
         <baseType>
           <DINT />
@@ -858,17 +970,12 @@ END_VAR</xhtml>
             </variable>
           </inputVars>
           <outputVars>
-            <variable name="places">
+            <variable name="Marking">
               <type>
-                <array>
-                  <dimension lower="1" upper="6" />
-                  <baseType>
-                    <derived name="PN_PLACE" />
-                  </baseType>
-                </array>
+                <derived name="CELL_MARKING" />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> the places; places[i].MARKING is the marking</xhtml>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> the marking, one member per place</xhtml>
               </documentation>
             </variable>
             <variable name="deliver">
@@ -879,14 +986,9 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of deliver</xhtml>
               </documentation>
             </variable>
-            <variable name="FAULT">
+            <variable name="Faults">
               <type>
-                <array>
-                  <dimension lower="1" upper="2" />
-                  <baseType>
-                    <BOOL />
-                  </baseType>
-                </array>
+                <derived name="CELL_FAULTS" />
               </type>
               <documentation>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> TRUE for one scan: a rising event found its transition disabled</xhtml>
@@ -936,6 +1038,19 @@ END_VAR</xhtml>
               </type>
               <documentation>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of start</xhtml>
+              </documentation>
+            </variable>
+            <variable name="PN_PLACES">
+              <type>
+                <array>
+                  <dimension lower="1" upper="6" />
+                  <baseType>
+                    <derived name="PN_PLACE" />
+                  </baseType>
+                </array>
+              </type>
+              <documentation>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> the places; Marking shows their markings by name</xhtml>
               </documentation>
             </variable>
             <variable name="PN_TRANSITIONS">
@@ -1106,6 +1221,14 @@ END_VAR</xhtml>
               <type>
                 <BOOL />
               </type>
+            </variable>
+            <variable name="PN_NO_FAULTS">
+              <type>
+                <derived name="CELL_FAULTS" />
+              </type>
+              <documentation>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> all FALSE: ends the pulses of Faults in one assignment</xhtml>
+              </documentation>
             </variable>
             <variable name="PN_K">
               <type>
@@ -1367,7 +1490,7 @@ DRV1.PTAXIS := ADR(AX1);
 IF NOT PN_READY THEN
     PN_READY := TRUE;
     FOR PN_K := 1 TO 6 DO
-        places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 2147483647);
+        PN_PLACES[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 2147483647);
     END_FOR;
 END_IF;
 (* first scan, and after an online change moved the program's data (its pointers would be stale): link places and transitions from the constant tables; markings are kept *)
@@ -1380,7 +1503,7 @@ IF PN_LINKED_AT &lt;&gt; ADR(PN_TRANSITIONS[1]) THEN
     PN_ANY_C := TRUE;
     PN_CG_C[1] := TRUE;
     FOR PN_K := 1 TO 6 DO
-        places[PN_K].clearConsumers();
+        PN_PLACES[PN_K].clearConsumers();
     END_FOR;
     FOR PN_K := 1 TO 5 DO
         CASE PN_T_PHASE[PN_K] OF
@@ -1391,23 +1514,21 @@ IF PN_LINKED_AT &lt;&gt; ADR(PN_TRANSITIONS[1]) THEN
     END_FOR;
     FOR PN_K := 1 TO 21 DO
         IF PN_ARC_KIND[PN_K] = 1 THEN
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(places[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
         ELSE
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(places[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
         END_IF;
     END_FOR;
     (* start: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
-    PN_TRANSITIONS[1].update(PARC := ADR(PN_ARCS[22]), PPLACE := ADR(places[6]), WEIGHT := 1, PGATE := ADR(POWER));
+    PN_TRANSITIONS[1].update(PARC := ADR(PN_ARCS[22]), PPLACE := ADR(PN_PLACES[6]), WEIGHT := 1, PGATE := ADR(POWER));
     FOR PN_K := 1 TO 6 DO
-        places[PN_LINK_P[PN_K]].setArcs(PLINK := ADR(PN_LINKS[PN_K]), PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
+        PN_PLACES[PN_LINK_P[PN_K]].setArcs(PLINK := ADR(PN_LINKS[PN_K]), PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
     END_FOR;
 END_IF;
-(* 0. FAULT flags are TRUE for one scan only *)
+(* 0. Faults are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;
-    FOR PN_K := 1 TO 2 DO
-        FAULT[PN_K] := FALSE;
-    END_FOR;
+    Faults := PN_NO_FAULTS;
 END_IF;
 (* 1. events: a changed signal, guard or switch marks the transitions it may fire *)
 IF (DRV1.RUNOK &lt;&gt; PN_MEM[1]) OR (LOW &lt;&gt; PN_MEM[2]) OR (GO &lt;&gt; PN_MEM[3]) OR (POWER &lt;&gt; PN_MEM[4]) THEN
@@ -1445,12 +1566,16 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[2].CANDIDATE THEN
             PN_TRANSITIONS[2].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[2].enabled() THEN
-                IF NOT PN_TRANSITIONS[2].fire() THEN
+                IF PN_TRANSITIONS[2].fire() THEN
+                    Marking.busy := PN_PLACES[2].MARKING;
+                    Marking.done := PN_PLACES[3].MARKING;
+                    Marking.mon_cap := PN_PLACES[5].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[1] := TRUE;
+                Faults.finish := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -1460,6 +1585,8 @@ IF PN_ANY_U THEN
             PN_TRANSITIONS[4].CANDIDATE := FALSE;
             IF LOW AND PN_TRANSITIONS[4].enabled() THEN
                 IF PN_TRANSITIONS[4].fire() THEN
+                    Marking.idle := PN_PLACES[1].MARKING;
+                    Marking.stock := PN_PLACES[4].MARKING;
                     PN_TRANSITIONS[4].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
@@ -1483,6 +1610,9 @@ IF PN_ANY_T THEN
                 PN_TMR[1](IN := FALSE, PT := T#50ms);
                 PN_TIMING[1] := FALSE;
                 IF PN_TRANSITIONS[3].fire() THEN
+                    Marking.idle := PN_PLACES[1].MARKING;
+                    Marking.done := PN_PLACES[3].MARKING;
+                    Marking.mon_power := PN_PLACES[6].MARKING;
                     PN_TRANSITIONS[3].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
@@ -1507,6 +1637,9 @@ IF PN_ANY_C THEN
             deliver := FALSE;
             IF PN_TRANSITIONS[5].enabled() THEN
                 IF PN_TRANSITIONS[5].fire() THEN
+                    Marking.done := PN_PLACES[3].MARKING;
+                    Marking.stock := PN_PLACES[4].MARKING;
+                    Marking.mon_power := PN_PLACES[6].MARKING;
                     deliver := TRUE;
                     PN_TRANSITIONS[5].markCandidate();
                 ELSE
@@ -1521,6 +1654,10 @@ IF PN_ANY_C THEN
             start := FALSE;
             IF GO AND PN_TRANSITIONS[1].enabled() THEN
                 IF PN_TRANSITIONS[1].fire() THEN
+                    Marking.idle := PN_PLACES[1].MARKING;
+                    Marking.busy := PN_PLACES[2].MARKING;
+                    Marking.mon_cap := PN_PLACES[5].MARKING;
+                    Marking.mon_power := PN_PLACES[6].MARKING;
                     start := TRUE;
                     PN_TRANSITIONS[1].markCandidate();
                 ELSE
@@ -1564,9 +1701,9 @@ VAR_INPUT
     POWER : BOOL;
 END_VAR
 VAR_OUTPUT
-    places : ARRAY[1..6] OF PN_PLACE; (* the places; places[i].MARKING is the marking *)
+    Marking : CELL_MARKING; (* the marking, one member per place *)
     deliver : BOOL; (* request of deliver *)
-    FAULT : ARRAY[1..2] OF BOOL; (* TRUE for one scan: a rising event found its transition disabled *)
+    Faults : CELL_FAULTS; (* TRUE for one scan: a rising event found its transition disabled *)
     FAULT_COUNT : UDINT; (* faults since start *)
     OVERFLOW : BOOL; (* latched: a firing was refused, a marking would overflow *)
 END_VAR
@@ -1574,6 +1711,7 @@ VAR
     AX1 : AXIS;
     DRV1 : DRIVE := (PTAXIS := ADR(AX1), SPEED := 1500);
     start : BOOL; (* request of start *)
+    PN_PLACES : ARRAY[1..6] OF PN_PLACE; (* the places; Marking shows their markings by name *)
     PN_TRANSITIONS : ARRAY[1..5] OF PN_TRANSITION;
     PN_ANY_U : BOOL := TRUE;
     PN_CG_U : ARRAY[1..1] OF BOOL := [TRUE];
@@ -1589,6 +1727,7 @@ VAR
     PN_TMR : ARRAY[1..1] OF TON; (* one on-delay timer per timed transition *)
     PN_TIMING : ARRAY[1..1] OF BOOL; (* timer running *)
     PN_FAULT_PENDING : BOOL;
+    PN_NO_FAULTS : CELL_FAULTS; (* all FALSE: ends the pulses of Faults in one assignment *)
     PN_K : DINT;
 END_VAR
 VAR CONSTANT
@@ -1618,6 +1757,8 @@ END_VAR</xhtml>
   <addData>
     <data name="http://www.3s-software.com/plcopenxml/projectstructure" handleUnknown="discard">
       <ProjectStructure>
+        <Object Name="CELL_MARKING" ObjectId="c8516a66-e352-527a-8bcb-dba48c5f26b4" />
+        <Object Name="CELL_FAULTS" ObjectId="8d9a6832-264f-57a2-8b7e-864943c2e93e" />
         <Object Name="PN_MARKING" ObjectId="02f85ad0-92fe-50ad-a728-70059ef63f4c" />
         <Object Name="PN_ARC" ObjectId="495b371f-8d36-55bb-a5c5-d123f9547df6" />
         <Object Name="PN_LINK" ObjectId="236be432-1f89-566f-ac4b-0df34cfc3687" />

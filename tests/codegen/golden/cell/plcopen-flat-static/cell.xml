@@ -15,7 +15,84 @@
     </coordinateInfo>
   </contentHeader>
   <types>
-    <dataTypes />
+    <dataTypes>
+      <dataType name="CELL_MARKING">
+        <baseType>
+          <struct>
+            <variable name="idle">
+              <type>
+                <DINT />
+              </type>
+              <initialValue>
+                <simpleValue value="2" />
+              </initialValue>
+            </variable>
+            <variable name="busy">
+              <type>
+                <DINT />
+              </type>
+            </variable>
+            <variable name="done">
+              <type>
+                <DINT />
+              </type>
+            </variable>
+            <variable name="stock">
+              <type>
+                <DINT />
+              </type>
+            </variable>
+            <variable name="mon_cap">
+              <type>
+                <DINT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+              <documentation>
+                <p xmlns="http://www.w3.org/1999/xhtml"> monitor of cap</p>
+              </documentation>
+            </variable>
+            <variable name="mon_power">
+              <type>
+                <DINT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+              <documentation>
+                <p xmlns="http://www.w3.org/1999/xhtml"> monitor of power</p>
+              </documentation>
+            </variable>
+          </struct>
+        </baseType>
+        <documentation>
+          <p xmlns="http://www.w3.org/1999/xhtml">marking of each place of cell, by name</p>
+        </documentation>
+      </dataType>
+      <dataType name="CELL_FAULTS">
+        <baseType>
+          <struct>
+            <variable name="finish">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="refill">
+              <type>
+                <BOOL />
+              </type>
+              <documentation>
+                <p xmlns="http://www.w3.org/1999/xhtml"> a level event: never TRUE</p>
+              </documentation>
+            </variable>
+          </struct>
+        </baseType>
+        <documentation>
+          <p xmlns="http://www.w3.org/1999/xhtml">one flag per uncontrollable transition: TRUE for one scan when its rising event found it disabled</p>
+        </documentation>
+      </dataType>
+    </dataTypes>
     <pous>
       <pou name="CELL_COORDINATION" pouType="program">
         <interface>
@@ -37,24 +114,12 @@
             </variable>
           </inputVars>
           <outputVars>
-            <variable name="M">
+            <variable name="Marking">
               <type>
-                <array>
-                  <dimension lower="1" upper="6" />
-                  <baseType>
-                    <DINT />
-                  </baseType>
-                </array>
+                <derived name="CELL_MARKING" />
               </type>
-              <initialValue>
-                <arrayValue>
-                  <value><simpleValue value="2" /></value>
-                  <value repetitionValue="3"><simpleValue value="0" /></value>
-                  <value repetitionValue="2"><simpleValue value="1" /></value>
-                </arrayValue>
-              </initialValue>
               <documentation>
-                <p xmlns="http://www.w3.org/1999/xhtml"> marking, in the declaration order of the places</p>
+                <p xmlns="http://www.w3.org/1999/xhtml"> the marking, one member per place</p>
               </documentation>
             </variable>
             <variable name="deliver">
@@ -65,14 +130,9 @@
                 <p xmlns="http://www.w3.org/1999/xhtml"> request of deliver</p>
               </documentation>
             </variable>
-            <variable name="FAULT">
+            <variable name="Faults">
               <type>
-                <array>
-                  <dimension lower="1" upper="2" />
-                  <baseType>
-                    <BOOL />
-                  </baseType>
-                </array>
+                <derived name="CELL_FAULTS" />
               </type>
               <documentation>
                 <p xmlns="http://www.w3.org/1999/xhtml"> TRUE for one scan: a rising event found its transition disabled</p>
@@ -249,6 +309,14 @@
                 <BOOL />
               </type>
             </variable>
+            <variable name="PN_NO_FAULTS">
+              <type>
+                <derived name="CELL_FAULTS" />
+              </type>
+              <documentation>
+                <p xmlns="http://www.w3.org/1999/xhtml"> all FALSE: ends the pulses of Faults in one assignment</p>
+              </documentation>
+            </variable>
             <variable name="PN_K">
               <type>
                 <DINT />
@@ -279,12 +347,10 @@
           <ST>
             <p xmlns="http://www.w3.org/1999/xhtml">(* pointer bindings of the FB instances, every scan (portable compilers lack reference initialisers) *)
 DRV1.PTAXIS := REF(AX1);
-(* 0. FAULT flags are TRUE for one scan only *)
+(* 0. Faults are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;
-    FOR PN_K := 1 TO 2 DO
-        FAULT[PN_K] := FALSE;
-    END_FOR;
+    Faults := PN_NO_FAULTS;
 END_IF;
 (* 1. events: a changed signal, guard or switch marks the transitions it may fire *)
 IF (DRV1.RUNOK &lt;&gt; PN_MEM[1]) OR (LOW &lt;&gt; PN_MEM[2]) OR (GO &lt;&gt; PN_MEM[3]) OR (POWER &lt;&gt; PN_MEM[4]) THEN
@@ -329,14 +395,14 @@ IF PN_ANY_U THEN
         (* t2 finish [uncontrollable, priority 1, rising DRV1.RUNOK]: pre busy*1; post done*1, mon_cap*1 *)
         IF PN_CAND[2] THEN
             PN_CAND[2] := FALSE;
-            IF (M[2] &gt;= 1) THEN
-                IF (M[3] &gt; 2147483646) OR (M[5] &gt; 2147483646) THEN
+            IF (Marking.busy &gt;= 1) THEN
+                IF (Marking.done &gt; 2147483646) OR (Marking.mon_cap &gt; 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 ELSE
-                    M[2] := M[2] - 1;
-                    M[3] := M[3] + 1;
-                    M[5] := M[5] + 1;
+                    Marking.busy := Marking.busy - 1;
+                    Marking.done := Marking.done + 1;
+                    Marking.mon_cap := Marking.mon_cap + 1;
                     PN_CAND[3] := TRUE;
                     PN_CAND[5] := TRUE;
                     PN_CAND[1] := TRUE;
@@ -346,7 +412,7 @@ IF PN_ANY_U THEN
                     PN_ANY_C := TRUE;
                 END_IF;
             ELSE
-                FAULT[1] := TRUE;
+                Faults.finish := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -354,13 +420,13 @@ IF PN_ANY_U THEN
         (* t4 refill [uncontrollable, priority 3, level LOW]: pre stock*2; post idle*1 *)
         IF PN_CAND[4] THEN
             PN_CAND[4] := FALSE;
-            IF LOW AND (M[4] &gt;= 2) THEN
-                IF (M[1] &gt; 2147483646) THEN
+            IF LOW AND (Marking.stock &gt;= 2) THEN
+                IF (Marking.idle &gt; 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 ELSE
-                    M[1] := M[1] + 1;
-                    M[4] := M[4] - 2;
+                    Marking.idle := Marking.idle + 1;
+                    Marking.stock := Marking.stock - 2;
                     PN_CAND[4] := TRUE;
                     PN_CAND[1] := TRUE;
                     PN_CG_U[1] := TRUE;
@@ -380,18 +446,18 @@ IF PN_ANY_T THEN
         (* t3 cool [timed, priority 2, delay T#50ms]: pre done*1; post idle*1, mon_power*1 *)
         IF PN_CAND[3] OR PN_TIMING[1] THEN
             PN_CAND[3] := FALSE;
-            PN_TIMING[1] := (M[3] &gt;= 1);
+            PN_TIMING[1] := (Marking.done &gt;= 1);
             PN_TMR_1(IN := PN_TIMING[1], PT := T#50ms);
             IF PN_TMR_1.Q THEN
                 PN_TMR_1(IN := FALSE, PT := T#50ms);
                 PN_TIMING[1] := FALSE;
-                IF (M[1] &gt; 2147483646) OR (M[6] &gt; 2147483646) THEN
+                IF (Marking.idle &gt; 2147483646) OR (Marking.mon_power &gt; 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 ELSE
-                    M[1] := M[1] + 1;
-                    M[3] := M[3] - 1;
-                    M[6] := M[6] + 1;
+                    Marking.idle := Marking.idle + 1;
+                    Marking.done := Marking.done - 1;
+                    Marking.mon_power := Marking.mon_power + 1;
                     PN_CAND[3] := TRUE;
                     PN_CAND[1] := TRUE;
                     PN_CG_T[1] := TRUE;
@@ -416,14 +482,14 @@ IF PN_ANY_C THEN
         IF PN_CAND[5] THEN
             PN_CAND[5] := FALSE;
             deliver := FALSE;
-            IF (M[3] &gt;= 1) THEN
-                IF (M[4] &gt; 2147483644) OR (M[6] &gt; 2147483646) THEN
+            IF (Marking.done &gt;= 1) THEN
+                IF (Marking.stock &gt; 2147483644) OR (Marking.mon_power &gt; 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 ELSE
-                    M[3] := M[3] - 1;
-                    M[4] := M[4] + 3;
-                    M[6] := M[6] + 1;
+                    Marking.done := Marking.done - 1;
+                    Marking.stock := Marking.stock + 3;
+                    Marking.mon_power := Marking.mon_power + 1;
                     deliver := TRUE;
                     PN_CAND[5] := TRUE;
                     PN_CAND[4] := TRUE;
@@ -439,15 +505,15 @@ IF PN_ANY_C THEN
         IF PN_CAND[1] THEN
             PN_CAND[1] := FALSE;
             start := FALSE;
-            IF GO AND (M[1] &gt;= 1) AND (M[5] &gt;= 1) AND ((M[6] &gt;= 1) OR NOT POWER) THEN
-                IF (M[2] &gt; 2147483646) OR (M[6] &lt; -2147483646) THEN
+            IF GO AND (Marking.idle &gt;= 1) AND (Marking.mon_cap &gt;= 1) AND ((Marking.mon_power &gt;= 1) OR NOT POWER) THEN
+                IF (Marking.busy &gt; 2147483646) OR (Marking.mon_power &lt; -2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 ELSE
-                    M[1] := M[1] - 1;
-                    M[2] := M[2] + 1;
-                    M[5] := M[5] - 1;
-                    M[6] := M[6] - 1;
+                    Marking.idle := Marking.idle - 1;
+                    Marking.busy := Marking.busy + 1;
+                    Marking.mon_cap := Marking.mon_cap - 1;
+                    Marking.mon_power := Marking.mon_power - 1;
                     start := TRUE;
                     PN_CAND[1] := TRUE;
                     PN_CG_C[1] := TRUE;

@@ -22,9 +22,9 @@ VAR_INPUT
     POWER : BOOL;
 END_VAR
 VAR_OUTPUT
-    M : ARRAY[1..6] OF DINT := [2, 3(0), 2(1)]; (* marking, in the declaration order of the places *)
+    Marking : CELL_MARKING; (* the marking, one member per place *)
     deliver : BOOL; (* request of deliver *)
-    FAULT : ARRAY[1..2] OF BOOL; (* TRUE for one scan: a rising event found its transition disabled *)
+    Faults : CELL_FAULTS; (* TRUE for one scan: a rising event found its transition disabled *)
     FAULT_COUNT : UDINT; (* faults since start *)
     OVERFLOW : BOOL; (* latched: a firing was refused, a marking would overflow *)
 END_VAR
@@ -43,16 +43,15 @@ VAR
     PN_TMR : ARRAY[1..1] OF TON; (* one on-delay timer per timed transition *)
     PN_TIMING : ARRAY[1..1] OF BOOL; (* timer running *)
     PN_FAULT_PENDING : BOOL;
+    PN_NO_FAULTS : CELL_FAULTS; (* all FALSE: ends the pulses of Faults in one assignment *)
     PN_K : DINT;
 END_VAR
 (* pointer bindings of the FB instances, every scan (an online change may move an instance) *)
 DRV1.PTAXIS := ADR(AX1);
-(* 0. FAULT flags are TRUE for one scan only *)
+(* 0. Faults are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;
-    FOR PN_K := 1 TO 2 DO
-        FAULT[PN_K] := FALSE;
-    END_FOR;
+    Faults := PN_NO_FAULTS;
 END_IF;
 (* 1. events: a changed signal, guard or switch marks the transitions it may fire *)
 IF (DRV1.RUNOK <> PN_MEM[1]) OR (LOW <> PN_MEM[2]) OR (GO <> PN_MEM[3]) OR (POWER <> PN_MEM[4]) THEN
@@ -97,14 +96,14 @@ IF PN_ANY_U THEN
         (* t2 finish [uncontrollable, priority 1, rising DRV1.RUNOK]: pre busy*1; post done*1, mon_cap*1 *)
         IF PN_CAND[2] THEN
             PN_CAND[2] := FALSE;
-            IF (M[2] >= 1) THEN
-                IF (M[3] > 2147483646) OR (M[5] > 2147483646) THEN
+            IF (Marking.busy >= 1) THEN
+                IF (Marking.done > 2147483646) OR (Marking.mon_cap > 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 ELSE
-                    M[2] := M[2] - 1;
-                    M[3] := M[3] + 1;
-                    M[5] := M[5] + 1;
+                    Marking.busy := Marking.busy - 1;
+                    Marking.done := Marking.done + 1;
+                    Marking.mon_cap := Marking.mon_cap + 1;
                     PN_CAND[3] := TRUE;
                     PN_CAND[5] := TRUE;
                     PN_CAND[1] := TRUE;
@@ -114,7 +113,7 @@ IF PN_ANY_U THEN
                     PN_ANY_C := TRUE;
                 END_IF;
             ELSE
-                FAULT[1] := TRUE;
+                Faults.finish := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -122,13 +121,13 @@ IF PN_ANY_U THEN
         (* t4 refill [uncontrollable, priority 3, level LOW]: pre stock*2; post idle*1 *)
         IF PN_CAND[4] THEN
             PN_CAND[4] := FALSE;
-            IF LOW AND (M[4] >= 2) THEN
-                IF (M[1] > 2147483646) THEN
+            IF LOW AND (Marking.stock >= 2) THEN
+                IF (Marking.idle > 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 ELSE
-                    M[1] := M[1] + 1;
-                    M[4] := M[4] - 2;
+                    Marking.idle := Marking.idle + 1;
+                    Marking.stock := Marking.stock - 2;
                     PN_CAND[4] := TRUE;
                     PN_CAND[1] := TRUE;
                     PN_CG_U[1] := TRUE;
@@ -148,18 +147,18 @@ IF PN_ANY_T THEN
         (* t3 cool [timed, priority 2, delay T#50ms]: pre done*1; post idle*1, mon_power*1 *)
         IF PN_CAND[3] OR PN_TIMING[1] THEN
             PN_CAND[3] := FALSE;
-            PN_TIMING[1] := (M[3] >= 1);
+            PN_TIMING[1] := (Marking.done >= 1);
             PN_TMR[1](IN := PN_TIMING[1], PT := T#50ms);
             IF PN_TMR[1].Q THEN
                 PN_TMR[1](IN := FALSE, PT := T#50ms);
                 PN_TIMING[1] := FALSE;
-                IF (M[1] > 2147483646) OR (M[6] > 2147483646) THEN
+                IF (Marking.idle > 2147483646) OR (Marking.mon_power > 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 ELSE
-                    M[1] := M[1] + 1;
-                    M[3] := M[3] - 1;
-                    M[6] := M[6] + 1;
+                    Marking.idle := Marking.idle + 1;
+                    Marking.done := Marking.done - 1;
+                    Marking.mon_power := Marking.mon_power + 1;
                     PN_CAND[3] := TRUE;
                     PN_CAND[1] := TRUE;
                     PN_CG_T[1] := TRUE;
@@ -184,14 +183,14 @@ IF PN_ANY_C THEN
         IF PN_CAND[5] THEN
             PN_CAND[5] := FALSE;
             deliver := FALSE;
-            IF (M[3] >= 1) THEN
-                IF (M[4] > 2147483644) OR (M[6] > 2147483646) THEN
+            IF (Marking.done >= 1) THEN
+                IF (Marking.stock > 2147483644) OR (Marking.mon_power > 2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 ELSE
-                    M[3] := M[3] - 1;
-                    M[4] := M[4] + 3;
-                    M[6] := M[6] + 1;
+                    Marking.done := Marking.done - 1;
+                    Marking.stock := Marking.stock + 3;
+                    Marking.mon_power := Marking.mon_power + 1;
                     deliver := TRUE;
                     PN_CAND[5] := TRUE;
                     PN_CAND[4] := TRUE;
@@ -207,15 +206,15 @@ IF PN_ANY_C THEN
         IF PN_CAND[1] THEN
             PN_CAND[1] := FALSE;
             start := FALSE;
-            IF GO AND (M[1] >= 1) AND (M[5] >= 1) AND ((M[6] >= 1) OR NOT POWER) THEN
-                IF (M[2] > 2147483646) OR (M[6] < -2147483646) THEN
+            IF GO AND (Marking.idle >= 1) AND (Marking.mon_cap >= 1) AND ((Marking.mon_power >= 1) OR NOT POWER) THEN
+                IF (Marking.busy > 2147483646) OR (Marking.mon_power < -2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 ELSE
-                    M[1] := M[1] - 1;
-                    M[2] := M[2] + 1;
-                    M[5] := M[5] - 1;
-                    M[6] := M[6] - 1;
+                    Marking.idle := Marking.idle - 1;
+                    Marking.busy := Marking.busy + 1;
+                    Marking.mon_cap := Marking.mon_cap - 1;
+                    Marking.mon_power := Marking.mon_power - 1;
                     start := TRUE;
                     PN_CAND[1] := TRUE;
                     PN_CG_C[1] := TRUE;

@@ -22,10 +22,10 @@ VAR_INPUT
     POWER : BOOL;
 END_VAR
 VAR_OUTPUT
-    places : ARRAY[1..6] OF PN_PLACE; (* the places; places[i].MARKING is the marking *)
+    Marking : CELL_MARKING; (* the marking, one member per place *)
     PN_ALLOC_FAULT : BOOL; (* __NEW returned 0: the net is not built and no scan runs *)
     deliver : BOOL; (* request of deliver *)
-    FAULT : ARRAY[1..2] OF BOOL; (* TRUE for one scan: a rising event found its transition disabled *)
+    Faults : CELL_FAULTS; (* TRUE for one scan: a rising event found its transition disabled *)
     FAULT_COUNT : UDINT; (* faults since start *)
     OVERFLOW : BOOL; (* latched: a firing was refused, a marking would overflow *)
 END_VAR
@@ -33,6 +33,7 @@ VAR
     AX1 : AXIS;
     DRV1 : DRIVE := (PTAXIS := ADR(AX1), SPEED := 1500);
     start : BOOL; (* request of start *)
+    PN_PLACES : ARRAY[1..6] OF PN_PLACE; (* the places; Marking shows their markings by name *)
     PN_TRANSITIONS : ARRAY[1..5] OF PN_TRANSITION;
     PN_ANY_U : BOOL := TRUE;
     PN_CG_U : ARRAY[1..1] OF BOOL := [TRUE];
@@ -47,6 +48,7 @@ VAR
     PN_TMR : ARRAY[1..1] OF TON; (* one on-delay timer per timed transition *)
     PN_TIMING : ARRAY[1..1] OF BOOL; (* timer running *)
     PN_FAULT_PENDING : BOOL;
+    PN_NO_FAULTS : CELL_FAULTS; (* all FALSE: ends the pulses of Faults in one assignment *)
     PN_K : DINT;
 END_VAR
 VAR CONSTANT
@@ -68,11 +70,11 @@ DRV1.PTAXIS := ADR(AX1);
 IF NOT PN_READY THEN
     PN_READY := TRUE;
     FOR PN_K := 1 TO 6 DO
-        places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 2147483647);
+        PN_PLACES[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 2147483647);
     END_FOR;
     (* link places and transitions from the constant tables *)
     FOR PN_K := 1 TO 6 DO
-        places[PN_K].clearConsumers();
+        PN_PLACES[PN_K].clearConsumers();
     END_FOR;
     FOR PN_K := 1 TO 5 DO
         CASE PN_T_PHASE[PN_K] OF
@@ -88,9 +90,9 @@ IF NOT PN_READY THEN
             RETURN;
         END_IF;
         IF PN_ARC_KIND[PN_K] = 1 THEN
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := PN_PA, PPLACE := ADR(places[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := PN_PA, PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
         ELSE
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := PN_PA, PPLACE := ADR(places[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := PN_PA, PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
         END_IF;
     END_FOR;
     (* start: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
@@ -99,25 +101,23 @@ IF NOT PN_READY THEN
         PN_ALLOC_FAULT := TRUE;
         RETURN;
     END_IF;
-    PN_TRANSITIONS[1].update(PARC := PN_PA, PPLACE := ADR(places[6]), WEIGHT := 1, PGATE := ADR(POWER));
+    PN_TRANSITIONS[1].update(PARC := PN_PA, PPLACE := ADR(PN_PLACES[6]), WEIGHT := 1, PGATE := ADR(POWER));
     FOR PN_K := 1 TO 6 DO
         PN_PL := __NEW(PN_LINK);
         IF PN_PL = 0 THEN
             PN_ALLOC_FAULT := TRUE;
             RETURN;
         END_IF;
-        places[PN_LINK_P[PN_K]].setArcs(PLINK := PN_PL, PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
+        PN_PLACES[PN_LINK_P[PN_K]].setArcs(PLINK := PN_PL, PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
     END_FOR;
 END_IF;
 IF PN_ALLOC_FAULT THEN
     RETURN;  (* the net could not be built: no scan runs *)
 END_IF;
-(* 0. FAULT flags are TRUE for one scan only *)
+(* 0. Faults are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;
-    FOR PN_K := 1 TO 2 DO
-        FAULT[PN_K] := FALSE;
-    END_FOR;
+    Faults := PN_NO_FAULTS;
 END_IF;
 (* 1. events: a changed signal, guard or switch marks the transitions it may fire *)
 IF (DRV1.RUNOK <> PN_MEM[1]) OR (LOW <> PN_MEM[2]) OR (GO <> PN_MEM[3]) OR (POWER <> PN_MEM[4]) THEN
@@ -155,12 +155,16 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[2].CANDIDATE THEN
             PN_TRANSITIONS[2].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[2].enabled() THEN
-                IF NOT PN_TRANSITIONS[2].fire() THEN
+                IF PN_TRANSITIONS[2].fire() THEN
+                    Marking.busy := PN_PLACES[2].MARKING;
+                    Marking.done := PN_PLACES[3].MARKING;
+                    Marking.mon_cap := PN_PLACES[5].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[1] := TRUE;
+                Faults.finish := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -170,6 +174,8 @@ IF PN_ANY_U THEN
             PN_TRANSITIONS[4].CANDIDATE := FALSE;
             IF LOW AND PN_TRANSITIONS[4].enabled() THEN
                 IF PN_TRANSITIONS[4].fire() THEN
+                    Marking.idle := PN_PLACES[1].MARKING;
+                    Marking.stock := PN_PLACES[4].MARKING;
                     PN_TRANSITIONS[4].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
@@ -193,6 +199,9 @@ IF PN_ANY_T THEN
                 PN_TMR[1](IN := FALSE, PT := T#50ms);
                 PN_TIMING[1] := FALSE;
                 IF PN_TRANSITIONS[3].fire() THEN
+                    Marking.idle := PN_PLACES[1].MARKING;
+                    Marking.done := PN_PLACES[3].MARKING;
+                    Marking.mon_power := PN_PLACES[6].MARKING;
                     PN_TRANSITIONS[3].markCandidate();
                 ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
@@ -217,6 +226,9 @@ IF PN_ANY_C THEN
             deliver := FALSE;
             IF PN_TRANSITIONS[5].enabled() THEN
                 IF PN_TRANSITIONS[5].fire() THEN
+                    Marking.done := PN_PLACES[3].MARKING;
+                    Marking.stock := PN_PLACES[4].MARKING;
+                    Marking.mon_power := PN_PLACES[6].MARKING;
                     deliver := TRUE;
                     PN_TRANSITIONS[5].markCandidate();
                 ELSE
@@ -231,6 +243,10 @@ IF PN_ANY_C THEN
             start := FALSE;
             IF GO AND PN_TRANSITIONS[1].enabled() THEN
                 IF PN_TRANSITIONS[1].fire() THEN
+                    Marking.idle := PN_PLACES[1].MARKING;
+                    Marking.busy := PN_PLACES[2].MARKING;
+                    Marking.mon_cap := PN_PLACES[5].MARKING;
+                    Marking.mon_power := PN_PLACES[6].MARKING;
                     start := TRUE;
                     PN_TRANSITIONS[1].markCandidate();
                 ELSE

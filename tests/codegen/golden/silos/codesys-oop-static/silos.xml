@@ -21,6 +21,298 @@
   </contentHeader>
   <types>
     <dataTypes>
+      <dataType name="SILOS_MARKING">
+        <baseType>
+          <struct>
+            <variable name="S1_ready">
+              <type>
+                <INT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+            </variable>
+            <variable name="S1_filling">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S1_full">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_filling">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S1_emptying">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_filled">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S1_emptied">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_heating">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_hot">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_mixing">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_mixed">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_emptying">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_ready">
+              <type>
+                <INT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+            </variable>
+            <variable name="S2_filling">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_full">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_heating">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_hot">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S3_filling">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_emptying">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S3_filled">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_emptied">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S3_mixing">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S3_mixed">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S3_emptying">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="mon_pipe">
+              <type>
+                <INT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+              <documentation>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> monitor of pipe</xhtml>
+              </documentation>
+            </variable>
+            <variable name="mon_power">
+              <type>
+                <INT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+              <documentation>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> monitor of power</xhtml>
+              </documentation>
+            </variable>
+          </struct>
+        </baseType>
+        <addData>
+          <data name="http://www.3s-software.com/plcopenxml/interfaceasplaintext" handleUnknown="implementation">
+            <InterfaceAsPlainText>
+              <xhtml xmlns="http://www.w3.org/1999/xhtml">(* marking of each place of silos, by name *)
+TYPE SILOS_MARKING :
+STRUCT
+    S1_ready : INT := 1;
+    S1_filling : INT;
+    S1_full : INT;
+    S4_filling : INT;
+    S1_emptying : INT;
+    S4_filled : INT;
+    S1_emptied : INT;
+    S4_heating : INT;
+    S4_hot : INT;
+    S4_mixing : INT;
+    S4_mixed : INT;
+    S4_emptying : INT;
+    S2_ready : INT := 1;
+    S2_filling : INT;
+    S2_full : INT;
+    S2_heating : INT;
+    S2_hot : INT;
+    S3_filling : INT;
+    S2_emptying : INT;
+    S3_filled : INT;
+    S2_emptied : INT;
+    S3_mixing : INT;
+    S3_mixed : INT;
+    S3_emptying : INT;
+    mon_pipe : INT := 1; (* monitor of pipe *)
+    mon_power : INT := 1; (* monitor of power *)
+END_STRUCT;
+END_TYPE</xhtml>
+            </InterfaceAsPlainText>
+          </data>
+          <data name="http://www.3s-software.com/plcopenxml/objectid" handleUnknown="discard">
+            <ObjectId>4b4955ff-e09e-550f-936e-e63d988ff79b</ObjectId>
+          </data>
+        </addData>
+        <documentation>
+          <xhtml xmlns="http://www.w3.org/1999/xhtml">marking of each place of silos, by name</xhtml>
+        </documentation>
+      </dataType>
+      <dataType name="SILOS_FAULTS">
+        <baseType>
+          <struct>
+            <variable name="END_FIL1">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_EMP1">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_FIL4">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_HEA4">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_MIX4">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_EMP4">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_FIL2">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_HEA2">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_EMP2">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_FIL3">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_MIX3">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_EMP3">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+          </struct>
+        </baseType>
+        <addData>
+          <data name="http://www.3s-software.com/plcopenxml/interfaceasplaintext" handleUnknown="implementation">
+            <InterfaceAsPlainText>
+              <xhtml xmlns="http://www.w3.org/1999/xhtml">(* one flag per uncontrollable transition: TRUE for one scan when its rising event found it disabled *)
+TYPE SILOS_FAULTS :
+STRUCT
+    END_FIL1 : BOOL;
+    END_EMP1 : BOOL;
+    END_FIL4 : BOOL;
+    END_HEA4 : BOOL;
+    END_MIX4 : BOOL;
+    END_EMP4 : BOOL;
+    END_FIL2 : BOOL;
+    END_HEA2 : BOOL;
+    END_EMP2 : BOOL;
+    END_FIL3 : BOOL;
+    END_MIX3 : BOOL;
+    END_EMP3 : BOOL;
+END_STRUCT;
+END_TYPE</xhtml>
+            </InterfaceAsPlainText>
+          </data>
+          <data name="http://www.3s-software.com/plcopenxml/objectid" handleUnknown="discard">
+            <ObjectId>051c45ca-ef6a-54d4-946e-54a4bcb73eb7</ObjectId>
+          </data>
+        </addData>
+        <documentation>
+          <xhtml xmlns="http://www.w3.org/1999/xhtml">one flag per uncontrollable transition: TRUE for one scan when its rising event found it disabled</xhtml>
+        </documentation>
+      </dataType>
       <dataType name="PN_MARKING">
         <baseType>
           <INT />
@@ -6058,27 +6350,17 @@ END_VAR</xhtml>
             </variable>
           </inputVars>
           <outputVars>
-            <variable name="places">
+            <variable name="Marking">
               <type>
-                <array>
-                  <dimension lower="1" upper="26" />
-                  <baseType>
-                    <derived name="PN_PLACE" />
-                  </baseType>
-                </array>
+                <derived name="SILOS_MARKING" />
               </type>
               <documentation>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml"> the places; places[i].MARKING is the marking</xhtml>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> the marking, one member per place</xhtml>
               </documentation>
             </variable>
-            <variable name="FAULT">
+            <variable name="Faults">
               <type>
-                <array>
-                  <dimension lower="1" upper="12" />
-                  <baseType>
-                    <BOOL />
-                  </baseType>
-                </array>
+                <derived name="SILOS_FAULTS" />
               </type>
               <documentation>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> TRUE for one scan: a rising event found its transition disabled</xhtml>
@@ -6358,6 +6640,19 @@ END_VAR</xhtml>
                 <xhtml xmlns="http://www.w3.org/1999/xhtml"> request of REQ_EMP3</xhtml>
               </documentation>
             </variable>
+            <variable name="PN_PLACES">
+              <type>
+                <array>
+                  <dimension lower="1" upper="26" />
+                  <baseType>
+                    <derived name="PN_PLACE" />
+                  </baseType>
+                </array>
+              </type>
+              <documentation>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> the places; Marking shows their markings by name</xhtml>
+              </documentation>
+            </variable>
             <variable name="PN_TRANSITIONS">
               <type>
                 <array>
@@ -6477,6 +6772,14 @@ END_VAR</xhtml>
               <type>
                 <BOOL />
               </type>
+            </variable>
+            <variable name="PN_NO_FAULTS">
+              <type>
+                <derived name="SILOS_FAULTS" />
+              </type>
+              <documentation>
+                <xhtml xmlns="http://www.w3.org/1999/xhtml"> all FALSE: ends the pulses of Faults in one assignment</xhtml>
+              </documentation>
             </variable>
             <variable name="PN_K">
               <type>
@@ -6889,7 +7192,7 @@ HEA4.PTSILO := ADR(S4);
 IF NOT PN_READY THEN
     PN_READY := TRUE;
     FOR PN_K := 1 TO 26 DO
-        places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 32767);
+        PN_PLACES[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 32767);
     END_FOR;
 END_IF;
 (* first scan, and after an online change moved the program's data (its pointers would be stale): link places and transitions from the constant tables; markings are kept *)
@@ -6900,7 +7203,7 @@ IF PN_LINKED_AT &lt;&gt; ADR(PN_TRANSITIONS[1]) THEN
     PN_ANY_C := TRUE;
     PN_CG_C[1] := TRUE;
     FOR PN_K := 1 TO 26 DO
-        places[PN_K].clearConsumers();
+        PN_PLACES[PN_K].clearConsumers();
     END_FOR;
     FOR PN_K := 1 TO 22 DO
         CASE PN_T_PHASE[PN_K] OF
@@ -6910,25 +7213,23 @@ IF PN_LINKED_AT &lt;&gt; ADR(PN_TRANSITIONS[1]) THEN
     END_FOR;
     FOR PN_K := 1 TO 82 DO
         IF PN_ARC_KIND[PN_K] = 1 THEN
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(places[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
         ELSE
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(places[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
         END_IF;
     END_FOR;
     (* REQ_MIX4: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
-    PN_TRANSITIONS[4].update(PARC := ADR(PN_ARCS[83]), PPLACE := ADR(places[26]), WEIGHT := 1, PGATE := ADR(POWER));
+    PN_TRANSITIONS[4].update(PARC := ADR(PN_ARCS[83]), PPLACE := ADR(PN_PLACES[26]), WEIGHT := 1, PGATE := ADR(POWER));
     (* REQ_MIX3: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
-    PN_TRANSITIONS[9].update(PARC := ADR(PN_ARCS[84]), PPLACE := ADR(places[26]), WEIGHT := 1, PGATE := ADR(POWER));
+    PN_TRANSITIONS[9].update(PARC := ADR(PN_ARCS[84]), PPLACE := ADR(PN_PLACES[26]), WEIGHT := 1, PGATE := ADR(POWER));
     FOR PN_K := 1 TO 16 DO
-        places[PN_LINK_P[PN_K]].setArcs(PLINK := ADR(PN_LINKS[PN_K]), PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
+        PN_PLACES[PN_LINK_P[PN_K]].setArcs(PLINK := ADR(PN_LINKS[PN_K]), PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
     END_FOR;
 END_IF;
-(* 0. FAULT flags are TRUE for one scan only *)
+(* 0. Faults are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;
-    FOR PN_K := 1 TO 12 DO
-        FAULT[PN_K] := FALSE;
-    END_FOR;
+    Faults := PN_NO_FAULTS;
 END_IF;
 (* 1. events: a changed signal, guard or switch marks the transitions it may fire *)
 IF (FIL1.FILLOK &lt;&gt; PN_MEM[1]) OR (EMP1.EMPTYOK &lt;&gt; PN_MEM[2]) OR (FIL4.FILLOK &lt;&gt; PN_MEM[3]) OR (HEA4.HEATOK &lt;&gt; PN_MEM[4]) OR (MIX4.MIXOK &lt;&gt; PN_MEM[5]) OR (EMP4.EMPTYOK &lt;&gt; PN_MEM[6]) OR (FIL2.FILLOK &lt;&gt; PN_MEM[7]) OR (HEA2.HEATOK &lt;&gt; PN_MEM[8]) OR (EMP2.EMPTYOK &lt;&gt; PN_MEM[9]) OR (FIL3.FILLOK &lt;&gt; PN_MEM[10]) OR (MIX3.MIXOK &lt;&gt; PN_MEM[11]) OR (EMP3.EMPTYOK &lt;&gt; PN_MEM[12]) OR (POWER &lt;&gt; PN_MEM[13]) THEN
@@ -7021,12 +7322,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[11].CANDIDATE THEN
             PN_TRANSITIONS[11].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[11].enabled() THEN
-                IF NOT PN_TRANSITIONS[11].fire() THEN
+                IF PN_TRANSITIONS[11].fire() THEN
+                    Marking.S1_filling := PN_PLACES[2].MARKING;
+                    Marking.S1_full := PN_PLACES[3].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[1] := TRUE;
+                Faults.END_FIL1 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7035,12 +7339,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[12].CANDIDATE THEN
             PN_TRANSITIONS[12].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[12].enabled() THEN
-                IF NOT PN_TRANSITIONS[12].fire() THEN
+                IF PN_TRANSITIONS[12].fire() THEN
+                    Marking.S1_emptying := PN_PLACES[5].MARKING;
+                    Marking.S1_emptied := PN_PLACES[7].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[2] := TRUE;
+                Faults.END_EMP1 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7049,12 +7356,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[13].CANDIDATE THEN
             PN_TRANSITIONS[13].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[13].enabled() THEN
-                IF NOT PN_TRANSITIONS[13].fire() THEN
+                IF PN_TRANSITIONS[13].fire() THEN
+                    Marking.S4_filling := PN_PLACES[4].MARKING;
+                    Marking.S4_filled := PN_PLACES[6].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[3] := TRUE;
+                Faults.END_FIL4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7063,12 +7373,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[14].CANDIDATE THEN
             PN_TRANSITIONS[14].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[14].enabled() THEN
-                IF NOT PN_TRANSITIONS[14].fire() THEN
+                IF PN_TRANSITIONS[14].fire() THEN
+                    Marking.S4_heating := PN_PLACES[8].MARKING;
+                    Marking.S4_hot := PN_PLACES[9].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[4] := TRUE;
+                Faults.END_HEA4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7077,12 +7390,16 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[15].CANDIDATE THEN
             PN_TRANSITIONS[15].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[15].enabled() THEN
-                IF NOT PN_TRANSITIONS[15].fire() THEN
+                IF PN_TRANSITIONS[15].fire() THEN
+                    Marking.S4_mixing := PN_PLACES[10].MARKING;
+                    Marking.S4_mixed := PN_PLACES[11].MARKING;
+                    Marking.mon_power := PN_PLACES[26].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[5] := TRUE;
+                Faults.END_MIX4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7091,12 +7408,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[16].CANDIDATE THEN
             PN_TRANSITIONS[16].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[16].enabled() THEN
-                IF NOT PN_TRANSITIONS[16].fire() THEN
+                IF PN_TRANSITIONS[16].fire() THEN
+                    Marking.S1_ready := PN_PLACES[1].MARKING;
+                    Marking.S4_emptying := PN_PLACES[12].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[6] := TRUE;
+                Faults.END_EMP4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7105,12 +7425,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[17].CANDIDATE THEN
             PN_TRANSITIONS[17].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[17].enabled() THEN
-                IF NOT PN_TRANSITIONS[17].fire() THEN
+                IF PN_TRANSITIONS[17].fire() THEN
+                    Marking.S2_filling := PN_PLACES[14].MARKING;
+                    Marking.S2_full := PN_PLACES[15].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[7] := TRUE;
+                Faults.END_FIL2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7119,12 +7442,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[18].CANDIDATE THEN
             PN_TRANSITIONS[18].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[18].enabled() THEN
-                IF NOT PN_TRANSITIONS[18].fire() THEN
+                IF PN_TRANSITIONS[18].fire() THEN
+                    Marking.S2_heating := PN_PLACES[16].MARKING;
+                    Marking.S2_hot := PN_PLACES[17].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[8] := TRUE;
+                Faults.END_HEA2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7133,12 +7459,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[19].CANDIDATE THEN
             PN_TRANSITIONS[19].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[19].enabled() THEN
-                IF NOT PN_TRANSITIONS[19].fire() THEN
+                IF PN_TRANSITIONS[19].fire() THEN
+                    Marking.S2_emptying := PN_PLACES[19].MARKING;
+                    Marking.S2_emptied := PN_PLACES[21].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[9] := TRUE;
+                Faults.END_EMP2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7147,12 +7476,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[20].CANDIDATE THEN
             PN_TRANSITIONS[20].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[20].enabled() THEN
-                IF NOT PN_TRANSITIONS[20].fire() THEN
+                IF PN_TRANSITIONS[20].fire() THEN
+                    Marking.S3_filling := PN_PLACES[18].MARKING;
+                    Marking.S3_filled := PN_PLACES[20].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[10] := TRUE;
+                Faults.END_FIL3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7161,12 +7493,16 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[21].CANDIDATE THEN
             PN_TRANSITIONS[21].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[21].enabled() THEN
-                IF NOT PN_TRANSITIONS[21].fire() THEN
+                IF PN_TRANSITIONS[21].fire() THEN
+                    Marking.S3_mixing := PN_PLACES[22].MARKING;
+                    Marking.S3_mixed := PN_PLACES[23].MARKING;
+                    Marking.mon_power := PN_PLACES[26].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[11] := TRUE;
+                Faults.END_MIX3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7175,12 +7511,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[22].CANDIDATE THEN
             PN_TRANSITIONS[22].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[22].enabled() THEN
-                IF NOT PN_TRANSITIONS[22].fire() THEN
+                IF PN_TRANSITIONS[22].fire() THEN
+                    Marking.S2_ready := PN_PLACES[13].MARKING;
+                    Marking.S3_emptying := PN_PLACES[24].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[12] := TRUE;
+                Faults.END_EMP3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -7198,6 +7537,8 @@ IF PN_ANY_C THEN
             REQ_FIL1 := FALSE;
             IF PN_TRANSITIONS[1].enabled() THEN
                 IF PN_TRANSITIONS[1].fire() THEN
+                    Marking.S1_ready := PN_PLACES[1].MARKING;
+                    Marking.S1_filling := PN_PLACES[2].MARKING;
                     REQ_FIL1 := TRUE;
                     PN_TRANSITIONS[1].markCandidate();
                 ELSE
@@ -7212,6 +7553,10 @@ IF PN_ANY_C THEN
             REQ_POUR_S1_S4 := FALSE;
             IF PN_TRANSITIONS[2].enabled() THEN
                 IF PN_TRANSITIONS[2].fire() THEN
+                    Marking.S1_full := PN_PLACES[3].MARKING;
+                    Marking.S4_filling := PN_PLACES[4].MARKING;
+                    Marking.S1_emptying := PN_PLACES[5].MARKING;
+                    Marking.mon_pipe := PN_PLACES[25].MARKING;
                     REQ_POUR_S1_S4 := TRUE;
                     PN_TRANSITIONS[2].markCandidate();
                 ELSE
@@ -7226,6 +7571,10 @@ IF PN_ANY_C THEN
             REQ_HEA4 := FALSE;
             IF PN_TRANSITIONS[3].enabled() THEN
                 IF PN_TRANSITIONS[3].fire() THEN
+                    Marking.S4_filled := PN_PLACES[6].MARKING;
+                    Marking.S1_emptied := PN_PLACES[7].MARKING;
+                    Marking.S4_heating := PN_PLACES[8].MARKING;
+                    Marking.mon_pipe := PN_PLACES[25].MARKING;
                     REQ_HEA4 := TRUE;
                     PN_TRANSITIONS[3].markCandidate();
                 ELSE
@@ -7240,6 +7589,9 @@ IF PN_ANY_C THEN
             REQ_MIX4 := FALSE;
             IF PN_TRANSITIONS[4].enabled() THEN
                 IF PN_TRANSITIONS[4].fire() THEN
+                    Marking.S4_hot := PN_PLACES[9].MARKING;
+                    Marking.S4_mixing := PN_PLACES[10].MARKING;
+                    Marking.mon_power := PN_PLACES[26].MARKING;
                     REQ_MIX4 := TRUE;
                     PN_TRANSITIONS[4].markCandidate();
                 ELSE
@@ -7254,6 +7606,8 @@ IF PN_ANY_C THEN
             REQ_EMP4 := FALSE;
             IF PN_TRANSITIONS[5].enabled() THEN
                 IF PN_TRANSITIONS[5].fire() THEN
+                    Marking.S4_mixed := PN_PLACES[11].MARKING;
+                    Marking.S4_emptying := PN_PLACES[12].MARKING;
                     REQ_EMP4 := TRUE;
                     PN_TRANSITIONS[5].markCandidate();
                 ELSE
@@ -7268,6 +7622,8 @@ IF PN_ANY_C THEN
             REQ_FIL2 := FALSE;
             IF PN_TRANSITIONS[6].enabled() THEN
                 IF PN_TRANSITIONS[6].fire() THEN
+                    Marking.S2_ready := PN_PLACES[13].MARKING;
+                    Marking.S2_filling := PN_PLACES[14].MARKING;
                     REQ_FIL2 := TRUE;
                     PN_TRANSITIONS[6].markCandidate();
                 ELSE
@@ -7282,6 +7638,8 @@ IF PN_ANY_C THEN
             REQ_HEA2 := FALSE;
             IF PN_TRANSITIONS[7].enabled() THEN
                 IF PN_TRANSITIONS[7].fire() THEN
+                    Marking.S2_full := PN_PLACES[15].MARKING;
+                    Marking.S2_heating := PN_PLACES[16].MARKING;
                     REQ_HEA2 := TRUE;
                     PN_TRANSITIONS[7].markCandidate();
                 ELSE
@@ -7296,6 +7654,10 @@ IF PN_ANY_C THEN
             REQ_POUR_S2_S3 := FALSE;
             IF PN_TRANSITIONS[8].enabled() THEN
                 IF PN_TRANSITIONS[8].fire() THEN
+                    Marking.S2_hot := PN_PLACES[17].MARKING;
+                    Marking.S3_filling := PN_PLACES[18].MARKING;
+                    Marking.S2_emptying := PN_PLACES[19].MARKING;
+                    Marking.mon_pipe := PN_PLACES[25].MARKING;
                     REQ_POUR_S2_S3 := TRUE;
                     PN_TRANSITIONS[8].markCandidate();
                 ELSE
@@ -7310,6 +7672,11 @@ IF PN_ANY_C THEN
             REQ_MIX3 := FALSE;
             IF PN_TRANSITIONS[9].enabled() THEN
                 IF PN_TRANSITIONS[9].fire() THEN
+                    Marking.S3_filled := PN_PLACES[20].MARKING;
+                    Marking.S2_emptied := PN_PLACES[21].MARKING;
+                    Marking.S3_mixing := PN_PLACES[22].MARKING;
+                    Marking.mon_pipe := PN_PLACES[25].MARKING;
+                    Marking.mon_power := PN_PLACES[26].MARKING;
                     REQ_MIX3 := TRUE;
                     PN_TRANSITIONS[9].markCandidate();
                 ELSE
@@ -7324,6 +7691,8 @@ IF PN_ANY_C THEN
             REQ_EMP3 := FALSE;
             IF PN_TRANSITIONS[10].enabled() THEN
                 IF PN_TRANSITIONS[10].fire() THEN
+                    Marking.S3_mixed := PN_PLACES[23].MARKING;
+                    Marking.S3_emptying := PN_PLACES[24].MARKING;
                     REQ_EMP3 := TRUE;
                     PN_TRANSITIONS[10].markCandidate();
                 ELSE
@@ -7388,8 +7757,8 @@ VAR_INPUT
     POWER : BOOL;
 END_VAR
 VAR_OUTPUT
-    places : ARRAY[1..26] OF PN_PLACE; (* the places; places[i].MARKING is the marking *)
-    FAULT : ARRAY[1..12] OF BOOL; (* TRUE for one scan: a rising event found its transition disabled *)
+    Marking : SILOS_MARKING; (* the marking, one member per place *)
+    Faults : SILOS_FAULTS; (* TRUE for one scan: a rising event found its transition disabled *)
     FAULT_COUNT : UDINT; (* faults since start *)
     OVERFLOW : BOOL; (* latched: a firing was refused, a marking would overflow *)
 END_VAR
@@ -7420,6 +7789,7 @@ VAR
     REQ_POUR_S2_S3 : BOOL; (* request of REQ_POUR_S2_S3 *)
     REQ_MIX3 : BOOL; (* request of REQ_MIX3 *)
     REQ_EMP3 : BOOL; (* request of REQ_EMP3 *)
+    PN_PLACES : ARRAY[1..26] OF PN_PLACE; (* the places; Marking shows their markings by name *)
     PN_TRANSITIONS : ARRAY[1..22] OF PN_TRANSITION;
     PN_ANY_U : BOOL := TRUE;
     PN_CG_U : ARRAY[1..1] OF BOOL := [TRUE];
@@ -7431,6 +7801,7 @@ VAR
     PN_LINKS : ARRAY[1..16] OF PN_LINK; (* consumer list nodes *)
     PN_MEM : ARRAY[1..13] OF BOOL; (* value of each watched input in the previous scan *)
     PN_FAULT_PENDING : BOOL;
+    PN_NO_FAULTS : SILOS_FAULTS; (* all FALSE: ends the pulses of Faults in one assignment *)
     PN_K : DINT;
 END_VAR
 VAR CONSTANT
@@ -7510,6 +7881,8 @@ END_VAR</xhtml>
     </data>
     <data name="http://www.3s-software.com/plcopenxml/projectstructure" handleUnknown="discard">
       <ProjectStructure>
+        <Object Name="SILOS_MARKING" ObjectId="4b4955ff-e09e-550f-936e-e63d988ff79b" />
+        <Object Name="SILOS_FAULTS" ObjectId="051c45ca-ef6a-54d4-946e-54a4bcb73eb7" />
         <Object Name="PN_MARKING" ObjectId="02f85ad0-92fe-50ad-a728-70059ef63f4c" />
         <Object Name="PN_ARC" ObjectId="495b371f-8d36-55bb-a5c5-d123f9547df6" />
         <Object Name="PN_LINK" ObjectId="236be432-1f89-566f-ac4b-0df34cfc3687" />

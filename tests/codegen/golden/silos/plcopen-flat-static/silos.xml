@@ -15,7 +15,234 @@
     </coordinateInfo>
   </contentHeader>
   <types>
-    <dataTypes />
+    <dataTypes>
+      <dataType name="SILOS_MARKING">
+        <baseType>
+          <struct>
+            <variable name="S1_ready">
+              <type>
+                <INT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+            </variable>
+            <variable name="S1_filling">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S1_full">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_filling">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S1_emptying">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_filled">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S1_emptied">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_heating">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_hot">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_mixing">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_mixed">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S4_emptying">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_ready">
+              <type>
+                <INT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+            </variable>
+            <variable name="S2_filling">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_full">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_heating">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_hot">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S3_filling">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_emptying">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S3_filled">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S2_emptied">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S3_mixing">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S3_mixed">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="S3_emptying">
+              <type>
+                <INT />
+              </type>
+            </variable>
+            <variable name="mon_pipe">
+              <type>
+                <INT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+              <documentation>
+                <p xmlns="http://www.w3.org/1999/xhtml"> monitor of pipe</p>
+              </documentation>
+            </variable>
+            <variable name="mon_power">
+              <type>
+                <INT />
+              </type>
+              <initialValue>
+                <simpleValue value="1" />
+              </initialValue>
+              <documentation>
+                <p xmlns="http://www.w3.org/1999/xhtml"> monitor of power</p>
+              </documentation>
+            </variable>
+          </struct>
+        </baseType>
+        <documentation>
+          <p xmlns="http://www.w3.org/1999/xhtml">marking of each place of silos, by name</p>
+        </documentation>
+      </dataType>
+      <dataType name="SILOS_FAULTS">
+        <baseType>
+          <struct>
+            <variable name="END_FIL1">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_EMP1">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_FIL4">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_HEA4">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_MIX4">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_EMP4">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_FIL2">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_HEA2">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_EMP2">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_FIL3">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_MIX3">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+            <variable name="END_EMP3">
+              <type>
+                <BOOL />
+              </type>
+            </variable>
+          </struct>
+        </baseType>
+        <documentation>
+          <p xmlns="http://www.w3.org/1999/xhtml">one flag per uncontrollable transition: TRUE for one scan when its rising event found it disabled</p>
+        </documentation>
+      </dataType>
+    </dataTypes>
     <pous>
       <pou name="SILOS_COORDINATION" pouType="program">
         <interface>
@@ -27,36 +254,17 @@
             </variable>
           </inputVars>
           <outputVars>
-            <variable name="M">
+            <variable name="Marking">
               <type>
-                <array>
-                  <dimension lower="1" upper="26" />
-                  <baseType>
-                    <INT />
-                  </baseType>
-                </array>
+                <derived name="SILOS_MARKING" />
               </type>
-              <initialValue>
-                <arrayValue>
-                  <value><simpleValue value="1" /></value>
-                  <value repetitionValue="11"><simpleValue value="0" /></value>
-                  <value><simpleValue value="1" /></value>
-                  <value repetitionValue="11"><simpleValue value="0" /></value>
-                  <value repetitionValue="2"><simpleValue value="1" /></value>
-                </arrayValue>
-              </initialValue>
               <documentation>
-                <p xmlns="http://www.w3.org/1999/xhtml"> marking, in the declaration order of the places</p>
+                <p xmlns="http://www.w3.org/1999/xhtml"> the marking, one member per place</p>
               </documentation>
             </variable>
-            <variable name="FAULT">
+            <variable name="Faults">
               <type>
-                <array>
-                  <dimension lower="1" upper="12" />
-                  <baseType>
-                    <BOOL />
-                  </baseType>
-                </array>
+                <derived name="SILOS_FAULTS" />
               </type>
               <documentation>
                 <p xmlns="http://www.w3.org/1999/xhtml"> TRUE for one scan: a rising event found its transition disabled</p>
@@ -351,6 +559,14 @@
                 <BOOL />
               </type>
             </variable>
+            <variable name="PN_NO_FAULTS">
+              <type>
+                <derived name="SILOS_FAULTS" />
+              </type>
+              <documentation>
+                <p xmlns="http://www.w3.org/1999/xhtml"> all FALSE: ends the pulses of Faults in one assignment</p>
+              </documentation>
+            </variable>
             <variable name="PN_K">
               <type>
                 <DINT />
@@ -419,12 +635,10 @@ FIL4.PTSILO := REF(S4);
 EMP4.PTSILO := REF(S4);
 MIX4.PTSILO := REF(S4);
 HEA4.PTSILO := REF(S4);
-(* 0. FAULT flags are TRUE for one scan only *)
+(* 0. Faults are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;
-    FOR PN_K := 1 TO 12 DO
-        FAULT[PN_K] := FALSE;
-    END_FOR;
+    Faults := PN_NO_FAULTS;
 END_IF;
 (* 1. events: a changed signal, guard or switch marks the transitions it may fire *)
 IF (FIL1.FILLOK &lt;&gt; PN_MEM[1]) OR (EMP1.EMPTYOK &lt;&gt; PN_MEM[2]) OR (FIL4.FILLOK &lt;&gt; PN_MEM[3]) OR (HEA4.HEATOK &lt;&gt; PN_MEM[4]) OR (MIX4.MIXOK &lt;&gt; PN_MEM[5]) OR (EMP4.EMPTYOK &lt;&gt; PN_MEM[6]) OR (FIL2.FILLOK &lt;&gt; PN_MEM[7]) OR (HEA2.HEATOK &lt;&gt; PN_MEM[8]) OR (EMP2.EMPTYOK &lt;&gt; PN_MEM[9]) OR (FIL3.FILLOK &lt;&gt; PN_MEM[10]) OR (MIX3.MIXOK &lt;&gt; PN_MEM[11]) OR (EMP3.EMPTYOK &lt;&gt; PN_MEM[12]) OR (POWER &lt;&gt; PN_MEM[13]) THEN
@@ -542,14 +756,14 @@ IF PN_ANY_U THEN
         (* t11 END_FIL1 [uncontrollable, priority 10, rising FIL1.FILLOK]: pre S1_filling*1; post S1_full*1 *)
         IF PN_CAND[11] THEN
             PN_CAND[11] := FALSE;
-            IF (M[2] &gt;= 1) THEN
-                M[2] := M[2] - 1;
-                M[3] := M[3] + 1;
+            IF (Marking.S1_filling &gt;= 1) THEN
+                Marking.S1_filling := Marking.S1_filling - 1;
+                Marking.S1_full := Marking.S1_full + 1;
                 PN_CAND[2] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[1] := TRUE;
+                Faults.END_FIL1 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -557,14 +771,14 @@ IF PN_ANY_U THEN
         (* t12 END_EMP1 [uncontrollable, priority 11, rising EMP1.EMPTYOK]: pre S1_emptying*1; post S1_emptied*1 *)
         IF PN_CAND[12] THEN
             PN_CAND[12] := FALSE;
-            IF (M[5] &gt;= 1) THEN
-                M[5] := M[5] - 1;
-                M[7] := M[7] + 1;
+            IF (Marking.S1_emptying &gt;= 1) THEN
+                Marking.S1_emptying := Marking.S1_emptying - 1;
+                Marking.S1_emptied := Marking.S1_emptied + 1;
                 PN_CAND[3] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[2] := TRUE;
+                Faults.END_EMP1 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -572,14 +786,14 @@ IF PN_ANY_U THEN
         (* t13 END_FIL4 [uncontrollable, priority 12, rising FIL4.FILLOK]: pre S4_filling*1; post S4_filled*1 *)
         IF PN_CAND[13] THEN
             PN_CAND[13] := FALSE;
-            IF (M[4] &gt;= 1) THEN
-                M[4] := M[4] - 1;
-                M[6] := M[6] + 1;
+            IF (Marking.S4_filling &gt;= 1) THEN
+                Marking.S4_filling := Marking.S4_filling - 1;
+                Marking.S4_filled := Marking.S4_filled + 1;
                 PN_CAND[3] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[3] := TRUE;
+                Faults.END_FIL4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -587,14 +801,14 @@ IF PN_ANY_U THEN
         (* t14 END_HEA4 [uncontrollable, priority 13, rising HEA4.HEATOK]: pre S4_heating*1; post S4_hot*1 *)
         IF PN_CAND[14] THEN
             PN_CAND[14] := FALSE;
-            IF (M[8] &gt;= 1) THEN
-                M[8] := M[8] - 1;
-                M[9] := M[9] + 1;
+            IF (Marking.S4_heating &gt;= 1) THEN
+                Marking.S4_heating := Marking.S4_heating - 1;
+                Marking.S4_hot := Marking.S4_hot + 1;
                 PN_CAND[4] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[4] := TRUE;
+                Faults.END_HEA4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -602,17 +816,17 @@ IF PN_ANY_U THEN
         (* t15 END_MIX4 [uncontrollable, priority 14, rising MIX4.MIXOK]: pre S4_mixing*1; post S4_mixed*1, mon_power*1 *)
         IF PN_CAND[15] THEN
             PN_CAND[15] := FALSE;
-            IF (M[10] &gt;= 1) THEN
-                M[10] := M[10] - 1;
-                M[11] := M[11] + 1;
-                M[26] := M[26] + 1;
+            IF (Marking.S4_mixing &gt;= 1) THEN
+                Marking.S4_mixing := Marking.S4_mixing - 1;
+                Marking.S4_mixed := Marking.S4_mixed + 1;
+                Marking.mon_power := Marking.mon_power + 1;
                 PN_CAND[5] := TRUE;
                 PN_CAND[4] := TRUE;
                 PN_CAND[9] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[5] := TRUE;
+                Faults.END_MIX4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -620,14 +834,14 @@ IF PN_ANY_U THEN
         (* t16 END_EMP4 [uncontrollable, priority 15, rising EMP4.EMPTYOK]: pre S4_emptying*1; post S1_ready*1 *)
         IF PN_CAND[16] THEN
             PN_CAND[16] := FALSE;
-            IF (M[12] &gt;= 1) THEN
-                M[1] := M[1] + 1;
-                M[12] := M[12] - 1;
+            IF (Marking.S4_emptying &gt;= 1) THEN
+                Marking.S1_ready := Marking.S1_ready + 1;
+                Marking.S4_emptying := Marking.S4_emptying - 1;
                 PN_CAND[1] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[6] := TRUE;
+                Faults.END_EMP4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -635,14 +849,14 @@ IF PN_ANY_U THEN
         (* t17 END_FIL2 [uncontrollable, priority 16, rising FIL2.FILLOK]: pre S2_filling*1; post S2_full*1 *)
         IF PN_CAND[17] THEN
             PN_CAND[17] := FALSE;
-            IF (M[14] &gt;= 1) THEN
-                M[14] := M[14] - 1;
-                M[15] := M[15] + 1;
+            IF (Marking.S2_filling &gt;= 1) THEN
+                Marking.S2_filling := Marking.S2_filling - 1;
+                Marking.S2_full := Marking.S2_full + 1;
                 PN_CAND[7] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[7] := TRUE;
+                Faults.END_FIL2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -650,14 +864,14 @@ IF PN_ANY_U THEN
         (* t18 END_HEA2 [uncontrollable, priority 17, rising HEA2.HEATOK]: pre S2_heating*1; post S2_hot*1 *)
         IF PN_CAND[18] THEN
             PN_CAND[18] := FALSE;
-            IF (M[16] &gt;= 1) THEN
-                M[16] := M[16] - 1;
-                M[17] := M[17] + 1;
+            IF (Marking.S2_heating &gt;= 1) THEN
+                Marking.S2_heating := Marking.S2_heating - 1;
+                Marking.S2_hot := Marking.S2_hot + 1;
                 PN_CAND[8] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[8] := TRUE;
+                Faults.END_HEA2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -665,14 +879,14 @@ IF PN_ANY_U THEN
         (* t19 END_EMP2 [uncontrollable, priority 18, rising EMP2.EMPTYOK]: pre S2_emptying*1; post S2_emptied*1 *)
         IF PN_CAND[19] THEN
             PN_CAND[19] := FALSE;
-            IF (M[19] &gt;= 1) THEN
-                M[19] := M[19] - 1;
-                M[21] := M[21] + 1;
+            IF (Marking.S2_emptying &gt;= 1) THEN
+                Marking.S2_emptying := Marking.S2_emptying - 1;
+                Marking.S2_emptied := Marking.S2_emptied + 1;
                 PN_CAND[9] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[9] := TRUE;
+                Faults.END_EMP2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -680,14 +894,14 @@ IF PN_ANY_U THEN
         (* t20 END_FIL3 [uncontrollable, priority 19, rising FIL3.FILLOK]: pre S3_filling*1; post S3_filled*1 *)
         IF PN_CAND[20] THEN
             PN_CAND[20] := FALSE;
-            IF (M[18] &gt;= 1) THEN
-                M[18] := M[18] - 1;
-                M[20] := M[20] + 1;
+            IF (Marking.S3_filling &gt;= 1) THEN
+                Marking.S3_filling := Marking.S3_filling - 1;
+                Marking.S3_filled := Marking.S3_filled + 1;
                 PN_CAND[9] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[10] := TRUE;
+                Faults.END_FIL3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -695,17 +909,17 @@ IF PN_ANY_U THEN
         (* t21 END_MIX3 [uncontrollable, priority 20, rising MIX3.MIXOK]: pre S3_mixing*1; post S3_mixed*1, mon_power*1 *)
         IF PN_CAND[21] THEN
             PN_CAND[21] := FALSE;
-            IF (M[22] &gt;= 1) THEN
-                M[22] := M[22] - 1;
-                M[23] := M[23] + 1;
-                M[26] := M[26] + 1;
+            IF (Marking.S3_mixing &gt;= 1) THEN
+                Marking.S3_mixing := Marking.S3_mixing - 1;
+                Marking.S3_mixed := Marking.S3_mixed + 1;
+                Marking.mon_power := Marking.mon_power + 1;
                 PN_CAND[10] := TRUE;
                 PN_CAND[4] := TRUE;
                 PN_CAND[9] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[11] := TRUE;
+                Faults.END_MIX3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -713,14 +927,14 @@ IF PN_ANY_U THEN
         (* t22 END_EMP3 [uncontrollable, priority 21, rising EMP3.EMPTYOK]: pre S3_emptying*1; post S2_ready*1 *)
         IF PN_CAND[22] THEN
             PN_CAND[22] := FALSE;
-            IF (M[24] &gt;= 1) THEN
-                M[13] := M[13] + 1;
-                M[24] := M[24] - 1;
+            IF (Marking.S3_emptying &gt;= 1) THEN
+                Marking.S2_ready := Marking.S2_ready + 1;
+                Marking.S3_emptying := Marking.S3_emptying - 1;
                 PN_CAND[6] := TRUE;
                 PN_CG_C[1] := TRUE;
                 PN_ANY_C := TRUE;
             ELSE
-                FAULT[12] := TRUE;
+                Faults.END_EMP3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -736,9 +950,9 @@ IF PN_ANY_C THEN
         IF PN_CAND[1] THEN
             PN_CAND[1] := FALSE;
             REQ_FIL1 := FALSE;
-            IF (M[1] &gt;= 1) THEN
-                M[1] := M[1] - 1;
-                M[2] := M[2] + 1;
+            IF (Marking.S1_ready &gt;= 1) THEN
+                Marking.S1_ready := Marking.S1_ready - 1;
+                Marking.S1_filling := Marking.S1_filling + 1;
                 REQ_FIL1 := TRUE;
                 PN_CAND[1] := TRUE;
                 PN_CG_C[1] := TRUE;
@@ -749,11 +963,11 @@ IF PN_ANY_C THEN
         IF PN_CAND[2] THEN
             PN_CAND[2] := FALSE;
             REQ_POUR_S1_S4 := FALSE;
-            IF (M[3] &gt;= 1) AND (M[25] &gt;= 1) THEN
-                M[3] := M[3] - 1;
-                M[4] := M[4] + 1;
-                M[5] := M[5] + 1;
-                M[25] := M[25] - 1;
+            IF (Marking.S1_full &gt;= 1) AND (Marking.mon_pipe &gt;= 1) THEN
+                Marking.S1_full := Marking.S1_full - 1;
+                Marking.S4_filling := Marking.S4_filling + 1;
+                Marking.S1_emptying := Marking.S1_emptying + 1;
+                Marking.mon_pipe := Marking.mon_pipe - 1;
                 REQ_POUR_S1_S4 := TRUE;
                 PN_CAND[2] := TRUE;
                 PN_CG_C[1] := TRUE;
@@ -764,11 +978,11 @@ IF PN_ANY_C THEN
         IF PN_CAND[3] THEN
             PN_CAND[3] := FALSE;
             REQ_HEA4 := FALSE;
-            IF (M[6] &gt;= 1) AND (M[7] &gt;= 1) THEN
-                M[6] := M[6] - 1;
-                M[7] := M[7] - 1;
-                M[8] := M[8] + 1;
-                M[25] := M[25] + 1;
+            IF (Marking.S4_filled &gt;= 1) AND (Marking.S1_emptied &gt;= 1) THEN
+                Marking.S4_filled := Marking.S4_filled - 1;
+                Marking.S1_emptied := Marking.S1_emptied - 1;
+                Marking.S4_heating := Marking.S4_heating + 1;
+                Marking.mon_pipe := Marking.mon_pipe + 1;
                 REQ_HEA4 := TRUE;
                 PN_CAND[3] := TRUE;
                 PN_CAND[2] := TRUE;
@@ -781,10 +995,10 @@ IF PN_ANY_C THEN
         IF PN_CAND[4] THEN
             PN_CAND[4] := FALSE;
             REQ_MIX4 := FALSE;
-            IF (M[9] &gt;= 1) AND ((M[26] &gt;= 1) OR NOT POWER) THEN
-                M[9] := M[9] - 1;
-                M[10] := M[10] + 1;
-                M[26] := M[26] - 1;
+            IF (Marking.S4_hot &gt;= 1) AND ((Marking.mon_power &gt;= 1) OR NOT POWER) THEN
+                Marking.S4_hot := Marking.S4_hot - 1;
+                Marking.S4_mixing := Marking.S4_mixing + 1;
+                Marking.mon_power := Marking.mon_power - 1;
                 REQ_MIX4 := TRUE;
                 PN_CAND[4] := TRUE;
                 PN_CG_C[1] := TRUE;
@@ -795,9 +1009,9 @@ IF PN_ANY_C THEN
         IF PN_CAND[5] THEN
             PN_CAND[5] := FALSE;
             REQ_EMP4 := FALSE;
-            IF (M[11] &gt;= 1) THEN
-                M[11] := M[11] - 1;
-                M[12] := M[12] + 1;
+            IF (Marking.S4_mixed &gt;= 1) THEN
+                Marking.S4_mixed := Marking.S4_mixed - 1;
+                Marking.S4_emptying := Marking.S4_emptying + 1;
                 REQ_EMP4 := TRUE;
                 PN_CAND[5] := TRUE;
                 PN_CG_C[1] := TRUE;
@@ -808,9 +1022,9 @@ IF PN_ANY_C THEN
         IF PN_CAND[6] THEN
             PN_CAND[6] := FALSE;
             REQ_FIL2 := FALSE;
-            IF (M[13] &gt;= 1) THEN
-                M[13] := M[13] - 1;
-                M[14] := M[14] + 1;
+            IF (Marking.S2_ready &gt;= 1) THEN
+                Marking.S2_ready := Marking.S2_ready - 1;
+                Marking.S2_filling := Marking.S2_filling + 1;
                 REQ_FIL2 := TRUE;
                 PN_CAND[6] := TRUE;
                 PN_CG_C[1] := TRUE;
@@ -821,9 +1035,9 @@ IF PN_ANY_C THEN
         IF PN_CAND[7] THEN
             PN_CAND[7] := FALSE;
             REQ_HEA2 := FALSE;
-            IF (M[15] &gt;= 1) THEN
-                M[15] := M[15] - 1;
-                M[16] := M[16] + 1;
+            IF (Marking.S2_full &gt;= 1) THEN
+                Marking.S2_full := Marking.S2_full - 1;
+                Marking.S2_heating := Marking.S2_heating + 1;
                 REQ_HEA2 := TRUE;
                 PN_CAND[7] := TRUE;
                 PN_CG_C[1] := TRUE;
@@ -834,11 +1048,11 @@ IF PN_ANY_C THEN
         IF PN_CAND[8] THEN
             PN_CAND[8] := FALSE;
             REQ_POUR_S2_S3 := FALSE;
-            IF (M[17] &gt;= 1) AND (M[25] &gt;= 1) THEN
-                M[17] := M[17] - 1;
-                M[18] := M[18] + 1;
-                M[19] := M[19] + 1;
-                M[25] := M[25] - 1;
+            IF (Marking.S2_hot &gt;= 1) AND (Marking.mon_pipe &gt;= 1) THEN
+                Marking.S2_hot := Marking.S2_hot - 1;
+                Marking.S3_filling := Marking.S3_filling + 1;
+                Marking.S2_emptying := Marking.S2_emptying + 1;
+                Marking.mon_pipe := Marking.mon_pipe - 1;
                 REQ_POUR_S2_S3 := TRUE;
                 PN_CAND[8] := TRUE;
                 PN_CG_C[1] := TRUE;
@@ -849,12 +1063,12 @@ IF PN_ANY_C THEN
         IF PN_CAND[9] THEN
             PN_CAND[9] := FALSE;
             REQ_MIX3 := FALSE;
-            IF (M[20] &gt;= 1) AND (M[21] &gt;= 1) AND ((M[26] &gt;= 1) OR NOT POWER) THEN
-                M[20] := M[20] - 1;
-                M[21] := M[21] - 1;
-                M[22] := M[22] + 1;
-                M[25] := M[25] + 1;
-                M[26] := M[26] - 1;
+            IF (Marking.S3_filled &gt;= 1) AND (Marking.S2_emptied &gt;= 1) AND ((Marking.mon_power &gt;= 1) OR NOT POWER) THEN
+                Marking.S3_filled := Marking.S3_filled - 1;
+                Marking.S2_emptied := Marking.S2_emptied - 1;
+                Marking.S3_mixing := Marking.S3_mixing + 1;
+                Marking.mon_pipe := Marking.mon_pipe + 1;
+                Marking.mon_power := Marking.mon_power - 1;
                 REQ_MIX3 := TRUE;
                 PN_CAND[9] := TRUE;
                 PN_CAND[2] := TRUE;
@@ -867,9 +1081,9 @@ IF PN_ANY_C THEN
         IF PN_CAND[10] THEN
             PN_CAND[10] := FALSE;
             REQ_EMP3 := FALSE;
-            IF (M[23] &gt;= 1) THEN
-                M[23] := M[23] - 1;
-                M[24] := M[24] + 1;
+            IF (Marking.S3_mixed &gt;= 1) THEN
+                Marking.S3_mixed := Marking.S3_mixed - 1;
+                Marking.S3_emptying := Marking.S3_emptying + 1;
                 REQ_EMP3 := TRUE;
                 PN_CAND[10] := TRUE;
                 PN_CG_C[1] := TRUE;

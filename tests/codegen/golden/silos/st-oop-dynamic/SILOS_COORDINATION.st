@@ -10,9 +10,9 @@ VAR_INPUT
     POWER : BOOL;
 END_VAR
 VAR_OUTPUT
-    places : ARRAY[1..26] OF PN_PLACE; (* the places; places[i].MARKING is the marking *)
+    Marking : SILOS_MARKING; (* the marking, one member per place *)
     PN_ALLOC_FAULT : BOOL; (* __NEW returned 0: the net is not built and no scan runs *)
-    FAULT : ARRAY[1..12] OF BOOL; (* TRUE for one scan: a rising event found its transition disabled *)
+    Faults : SILOS_FAULTS; (* TRUE for one scan: a rising event found its transition disabled *)
     FAULT_COUNT : UDINT; (* faults since start *)
     OVERFLOW : BOOL; (* latched: a firing was refused, a marking would overflow *)
 END_VAR
@@ -43,6 +43,7 @@ VAR
     REQ_POUR_S2_S3 : BOOL; (* request of REQ_POUR_S2_S3 *)
     REQ_MIX3 : BOOL; (* request of REQ_MIX3 *)
     REQ_EMP3 : BOOL; (* request of REQ_EMP3 *)
+    PN_PLACES : ARRAY[1..26] OF PN_PLACE; (* the places; Marking shows their markings by name *)
     PN_TRANSITIONS : ARRAY[1..22] OF PN_TRANSITION;
     PN_ANY_U : BOOL := TRUE;
     PN_CG_U : ARRAY[1..1] OF BOOL := [TRUE];
@@ -53,6 +54,7 @@ VAR
     PN_PL : POINTER TO PN_LINK;
     PN_MEM : ARRAY[1..13] OF BOOL; (* value of each watched input in the previous scan *)
     PN_FAULT_PENDING : BOOL;
+    PN_NO_FAULTS : SILOS_FAULTS; (* all FALSE: ends the pulses of Faults in one assignment *)
     PN_K : DINT;
 END_VAR
 VAR CONSTANT
@@ -85,11 +87,11 @@ HEA4.PTSILO := ADR(S4);
 IF NOT PN_READY THEN
     PN_READY := TRUE;
     FOR PN_K := 1 TO 26 DO
-        places[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 32767);
+        PN_PLACES[PN_K].setInitialMarking(M0 := PN_M_INIT[PN_K], MAX_MARKING := 32767);
     END_FOR;
     (* link places and transitions from the constant tables *)
     FOR PN_K := 1 TO 26 DO
-        places[PN_K].clearConsumers();
+        PN_PLACES[PN_K].clearConsumers();
     END_FOR;
     FOR PN_K := 1 TO 22 DO
         CASE PN_T_PHASE[PN_K] OF
@@ -104,9 +106,9 @@ IF NOT PN_READY THEN
             RETURN;
         END_IF;
         IF PN_ARC_KIND[PN_K] = 1 THEN
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := PN_PA, PPLACE := ADR(places[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := PN_PA, PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
         ELSE
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := PN_PA, PPLACE := ADR(places[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := PN_PA, PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
         END_IF;
     END_FOR;
     (* REQ_MIX4: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
@@ -115,32 +117,30 @@ IF NOT PN_READY THEN
         PN_ALLOC_FAULT := TRUE;
         RETURN;
     END_IF;
-    PN_TRANSITIONS[4].update(PARC := PN_PA, PPLACE := ADR(places[26]), WEIGHT := 1, PGATE := ADR(POWER));
+    PN_TRANSITIONS[4].update(PARC := PN_PA, PPLACE := ADR(PN_PLACES[26]), WEIGHT := 1, PGATE := ADR(POWER));
     (* REQ_MIX3: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
     PN_PA := __NEW(PN_ARC);
     IF PN_PA = 0 THEN
         PN_ALLOC_FAULT := TRUE;
         RETURN;
     END_IF;
-    PN_TRANSITIONS[9].update(PARC := PN_PA, PPLACE := ADR(places[26]), WEIGHT := 1, PGATE := ADR(POWER));
+    PN_TRANSITIONS[9].update(PARC := PN_PA, PPLACE := ADR(PN_PLACES[26]), WEIGHT := 1, PGATE := ADR(POWER));
     FOR PN_K := 1 TO 16 DO
         PN_PL := __NEW(PN_LINK);
         IF PN_PL = 0 THEN
             PN_ALLOC_FAULT := TRUE;
             RETURN;
         END_IF;
-        places[PN_LINK_P[PN_K]].setArcs(PLINK := PN_PL, PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
+        PN_PLACES[PN_LINK_P[PN_K]].setArcs(PLINK := PN_PL, PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
     END_FOR;
 END_IF;
 IF PN_ALLOC_FAULT THEN
     RETURN;  (* the net could not be built: no scan runs *)
 END_IF;
-(* 0. FAULT flags are TRUE for one scan only *)
+(* 0. Faults are TRUE for one scan only *)
 IF PN_FAULT_PENDING THEN
     PN_FAULT_PENDING := FALSE;
-    FOR PN_K := 1 TO 12 DO
-        FAULT[PN_K] := FALSE;
-    END_FOR;
+    Faults := PN_NO_FAULTS;
 END_IF;
 (* 1. events: a changed signal, guard or switch marks the transitions it may fire *)
 IF (FIL1.FILLOK <> PN_MEM[1]) OR (EMP1.EMPTYOK <> PN_MEM[2]) OR (FIL4.FILLOK <> PN_MEM[3]) OR (HEA4.HEATOK <> PN_MEM[4]) OR (MIX4.MIXOK <> PN_MEM[5]) OR (EMP4.EMPTYOK <> PN_MEM[6]) OR (FIL2.FILLOK <> PN_MEM[7]) OR (HEA2.HEATOK <> PN_MEM[8]) OR (EMP2.EMPTYOK <> PN_MEM[9]) OR (FIL3.FILLOK <> PN_MEM[10]) OR (MIX3.MIXOK <> PN_MEM[11]) OR (EMP3.EMPTYOK <> PN_MEM[12]) OR (POWER <> PN_MEM[13]) THEN
@@ -233,12 +233,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[11].CANDIDATE THEN
             PN_TRANSITIONS[11].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[11].enabled() THEN
-                IF NOT PN_TRANSITIONS[11].fire() THEN
+                IF PN_TRANSITIONS[11].fire() THEN
+                    Marking.S1_filling := PN_PLACES[2].MARKING;
+                    Marking.S1_full := PN_PLACES[3].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[1] := TRUE;
+                Faults.END_FIL1 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -247,12 +250,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[12].CANDIDATE THEN
             PN_TRANSITIONS[12].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[12].enabled() THEN
-                IF NOT PN_TRANSITIONS[12].fire() THEN
+                IF PN_TRANSITIONS[12].fire() THEN
+                    Marking.S1_emptying := PN_PLACES[5].MARKING;
+                    Marking.S1_emptied := PN_PLACES[7].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[2] := TRUE;
+                Faults.END_EMP1 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -261,12 +267,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[13].CANDIDATE THEN
             PN_TRANSITIONS[13].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[13].enabled() THEN
-                IF NOT PN_TRANSITIONS[13].fire() THEN
+                IF PN_TRANSITIONS[13].fire() THEN
+                    Marking.S4_filling := PN_PLACES[4].MARKING;
+                    Marking.S4_filled := PN_PLACES[6].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[3] := TRUE;
+                Faults.END_FIL4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -275,12 +284,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[14].CANDIDATE THEN
             PN_TRANSITIONS[14].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[14].enabled() THEN
-                IF NOT PN_TRANSITIONS[14].fire() THEN
+                IF PN_TRANSITIONS[14].fire() THEN
+                    Marking.S4_heating := PN_PLACES[8].MARKING;
+                    Marking.S4_hot := PN_PLACES[9].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[4] := TRUE;
+                Faults.END_HEA4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -289,12 +301,16 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[15].CANDIDATE THEN
             PN_TRANSITIONS[15].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[15].enabled() THEN
-                IF NOT PN_TRANSITIONS[15].fire() THEN
+                IF PN_TRANSITIONS[15].fire() THEN
+                    Marking.S4_mixing := PN_PLACES[10].MARKING;
+                    Marking.S4_mixed := PN_PLACES[11].MARKING;
+                    Marking.mon_power := PN_PLACES[26].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[5] := TRUE;
+                Faults.END_MIX4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -303,12 +319,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[16].CANDIDATE THEN
             PN_TRANSITIONS[16].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[16].enabled() THEN
-                IF NOT PN_TRANSITIONS[16].fire() THEN
+                IF PN_TRANSITIONS[16].fire() THEN
+                    Marking.S1_ready := PN_PLACES[1].MARKING;
+                    Marking.S4_emptying := PN_PLACES[12].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[6] := TRUE;
+                Faults.END_EMP4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -317,12 +336,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[17].CANDIDATE THEN
             PN_TRANSITIONS[17].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[17].enabled() THEN
-                IF NOT PN_TRANSITIONS[17].fire() THEN
+                IF PN_TRANSITIONS[17].fire() THEN
+                    Marking.S2_filling := PN_PLACES[14].MARKING;
+                    Marking.S2_full := PN_PLACES[15].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[7] := TRUE;
+                Faults.END_FIL2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -331,12 +353,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[18].CANDIDATE THEN
             PN_TRANSITIONS[18].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[18].enabled() THEN
-                IF NOT PN_TRANSITIONS[18].fire() THEN
+                IF PN_TRANSITIONS[18].fire() THEN
+                    Marking.S2_heating := PN_PLACES[16].MARKING;
+                    Marking.S2_hot := PN_PLACES[17].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[8] := TRUE;
+                Faults.END_HEA2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -345,12 +370,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[19].CANDIDATE THEN
             PN_TRANSITIONS[19].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[19].enabled() THEN
-                IF NOT PN_TRANSITIONS[19].fire() THEN
+                IF PN_TRANSITIONS[19].fire() THEN
+                    Marking.S2_emptying := PN_PLACES[19].MARKING;
+                    Marking.S2_emptied := PN_PLACES[21].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[9] := TRUE;
+                Faults.END_EMP2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -359,12 +387,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[20].CANDIDATE THEN
             PN_TRANSITIONS[20].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[20].enabled() THEN
-                IF NOT PN_TRANSITIONS[20].fire() THEN
+                IF PN_TRANSITIONS[20].fire() THEN
+                    Marking.S3_filling := PN_PLACES[18].MARKING;
+                    Marking.S3_filled := PN_PLACES[20].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[10] := TRUE;
+                Faults.END_FIL3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -373,12 +404,16 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[21].CANDIDATE THEN
             PN_TRANSITIONS[21].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[21].enabled() THEN
-                IF NOT PN_TRANSITIONS[21].fire() THEN
+                IF PN_TRANSITIONS[21].fire() THEN
+                    Marking.S3_mixing := PN_PLACES[22].MARKING;
+                    Marking.S3_mixed := PN_PLACES[23].MARKING;
+                    Marking.mon_power := PN_PLACES[26].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[11] := TRUE;
+                Faults.END_MIX3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -387,12 +422,15 @@ IF PN_ANY_U THEN
         IF PN_TRANSITIONS[22].CANDIDATE THEN
             PN_TRANSITIONS[22].CANDIDATE := FALSE;
             IF PN_TRANSITIONS[22].enabled() THEN
-                IF NOT PN_TRANSITIONS[22].fire() THEN
+                IF PN_TRANSITIONS[22].fire() THEN
+                    Marking.S2_ready := PN_PLACES[13].MARKING;
+                    Marking.S3_emptying := PN_PLACES[24].MARKING;
+                ELSE
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
                 END_IF;
             ELSE
-                FAULT[12] := TRUE;
+                Faults.END_EMP3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
                 PN_FAULT_PENDING := TRUE;
             END_IF;
@@ -410,6 +448,8 @@ IF PN_ANY_C THEN
             REQ_FIL1 := FALSE;
             IF PN_TRANSITIONS[1].enabled() THEN
                 IF PN_TRANSITIONS[1].fire() THEN
+                    Marking.S1_ready := PN_PLACES[1].MARKING;
+                    Marking.S1_filling := PN_PLACES[2].MARKING;
                     REQ_FIL1 := TRUE;
                     PN_TRANSITIONS[1].markCandidate();
                 ELSE
@@ -424,6 +464,10 @@ IF PN_ANY_C THEN
             REQ_POUR_S1_S4 := FALSE;
             IF PN_TRANSITIONS[2].enabled() THEN
                 IF PN_TRANSITIONS[2].fire() THEN
+                    Marking.S1_full := PN_PLACES[3].MARKING;
+                    Marking.S4_filling := PN_PLACES[4].MARKING;
+                    Marking.S1_emptying := PN_PLACES[5].MARKING;
+                    Marking.mon_pipe := PN_PLACES[25].MARKING;
                     REQ_POUR_S1_S4 := TRUE;
                     PN_TRANSITIONS[2].markCandidate();
                 ELSE
@@ -438,6 +482,10 @@ IF PN_ANY_C THEN
             REQ_HEA4 := FALSE;
             IF PN_TRANSITIONS[3].enabled() THEN
                 IF PN_TRANSITIONS[3].fire() THEN
+                    Marking.S4_filled := PN_PLACES[6].MARKING;
+                    Marking.S1_emptied := PN_PLACES[7].MARKING;
+                    Marking.S4_heating := PN_PLACES[8].MARKING;
+                    Marking.mon_pipe := PN_PLACES[25].MARKING;
                     REQ_HEA4 := TRUE;
                     PN_TRANSITIONS[3].markCandidate();
                 ELSE
@@ -452,6 +500,9 @@ IF PN_ANY_C THEN
             REQ_MIX4 := FALSE;
             IF PN_TRANSITIONS[4].enabled() THEN
                 IF PN_TRANSITIONS[4].fire() THEN
+                    Marking.S4_hot := PN_PLACES[9].MARKING;
+                    Marking.S4_mixing := PN_PLACES[10].MARKING;
+                    Marking.mon_power := PN_PLACES[26].MARKING;
                     REQ_MIX4 := TRUE;
                     PN_TRANSITIONS[4].markCandidate();
                 ELSE
@@ -466,6 +517,8 @@ IF PN_ANY_C THEN
             REQ_EMP4 := FALSE;
             IF PN_TRANSITIONS[5].enabled() THEN
                 IF PN_TRANSITIONS[5].fire() THEN
+                    Marking.S4_mixed := PN_PLACES[11].MARKING;
+                    Marking.S4_emptying := PN_PLACES[12].MARKING;
                     REQ_EMP4 := TRUE;
                     PN_TRANSITIONS[5].markCandidate();
                 ELSE
@@ -480,6 +533,8 @@ IF PN_ANY_C THEN
             REQ_FIL2 := FALSE;
             IF PN_TRANSITIONS[6].enabled() THEN
                 IF PN_TRANSITIONS[6].fire() THEN
+                    Marking.S2_ready := PN_PLACES[13].MARKING;
+                    Marking.S2_filling := PN_PLACES[14].MARKING;
                     REQ_FIL2 := TRUE;
                     PN_TRANSITIONS[6].markCandidate();
                 ELSE
@@ -494,6 +549,8 @@ IF PN_ANY_C THEN
             REQ_HEA2 := FALSE;
             IF PN_TRANSITIONS[7].enabled() THEN
                 IF PN_TRANSITIONS[7].fire() THEN
+                    Marking.S2_full := PN_PLACES[15].MARKING;
+                    Marking.S2_heating := PN_PLACES[16].MARKING;
                     REQ_HEA2 := TRUE;
                     PN_TRANSITIONS[7].markCandidate();
                 ELSE
@@ -508,6 +565,10 @@ IF PN_ANY_C THEN
             REQ_POUR_S2_S3 := FALSE;
             IF PN_TRANSITIONS[8].enabled() THEN
                 IF PN_TRANSITIONS[8].fire() THEN
+                    Marking.S2_hot := PN_PLACES[17].MARKING;
+                    Marking.S3_filling := PN_PLACES[18].MARKING;
+                    Marking.S2_emptying := PN_PLACES[19].MARKING;
+                    Marking.mon_pipe := PN_PLACES[25].MARKING;
                     REQ_POUR_S2_S3 := TRUE;
                     PN_TRANSITIONS[8].markCandidate();
                 ELSE
@@ -522,6 +583,11 @@ IF PN_ANY_C THEN
             REQ_MIX3 := FALSE;
             IF PN_TRANSITIONS[9].enabled() THEN
                 IF PN_TRANSITIONS[9].fire() THEN
+                    Marking.S3_filled := PN_PLACES[20].MARKING;
+                    Marking.S2_emptied := PN_PLACES[21].MARKING;
+                    Marking.S3_mixing := PN_PLACES[22].MARKING;
+                    Marking.mon_pipe := PN_PLACES[25].MARKING;
+                    Marking.mon_power := PN_PLACES[26].MARKING;
                     REQ_MIX3 := TRUE;
                     PN_TRANSITIONS[9].markCandidate();
                 ELSE
@@ -536,6 +602,8 @@ IF PN_ANY_C THEN
             REQ_EMP3 := FALSE;
             IF PN_TRANSITIONS[10].enabled() THEN
                 IF PN_TRANSITIONS[10].fire() THEN
+                    Marking.S3_mixed := PN_PLACES[23].MARKING;
+                    Marking.S3_emptying := PN_PLACES[24].MARKING;
                     REQ_EMP3 := TRUE;
                     PN_TRANSITIONS[10].markCandidate();
                 ELSE

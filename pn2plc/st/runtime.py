@@ -248,12 +248,14 @@ class Runtime:
             checked.append(f"    {lv.set(self._checked_code(lv.type, f'_v{i}'))}\n")
             plain.append(f"        {lv.set(f'_v{i}')}\n" if lv.type.kind == "bool" else None)
         unpack = "".join(f"_v{i}, " for i in range(len(paths)))
-        src = f"def _wb(s, _vs):\n    ({unpack}) = _vs\n"
-        if None not in plain:          # BOOL places only, the usual input image: one type test
-            src += "    if _bool_set.issuperset(map(type, _vs)):\n" + "".join(plain) + "        return\n"
+        src = f"def _wb(s, _vs, _bool=bool):\n    ({unpack}) = _vs\n"
+        if None not in plain:          # BOOL places only, the usual input image: one type test a value,
+            # in bytecode (a map(type, ...) over the values costs a call each and was slower)
+            src += ("    if " + " and ".join(f"_v{i}.__class__ is _bool" for i in range(len(paths))) + ":\n"
+                    + "".join(plain) + "        return\n")
         src += "".join(checked)
         local = {}
-        exec(compile(src, "<iec-paths>", "exec"), {**self.ns, "_bool_set": frozenset((bool,))}, local)
+        exec(compile(src, "<iec-paths>", "exec"), self.ns, local)
         return local["_wb"]
 
     def _checked_code(self, t, v):

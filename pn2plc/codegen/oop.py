@@ -206,7 +206,7 @@ class OopStyle:
             out.append(For("PN_K", 1, len(net.places), [Call("PN_PLACES[PN_K].clearConsumers")]))
         if net.transitions:
             out.append(For("PN_K", 1, len(net.transitions), [Case("PN_T_PHASE[PN_K]", [
-                (code, Call("PN_TRANSITIONS[PN_K].setArcs",
+                (code, Call("PN_TRANSITIONS[PN_K].clearArcs",
                             [("GROUP_FLAG", f"ADR(PN_CG_{phase}[PN_T_GROUP[PN_K]])"),
                              ("PHASE_FLAG", f"ADR(PN_ANY_{phase})"), ("ARMED", "PN_T_ARMED[PN_K]")]))
                 for phase, code in PHASE_CODE.items() if plan.phases[phase]])]))
@@ -215,9 +215,9 @@ class OopStyle:
             parc = "ADR(PN_ARCS[PN_K])" if static else "PN_PA"
             place = ("PPLACE", "ADR(PN_PLACES[PN_ARC_P[PN_K]])")
             body.append(if_("PN_ARC_KIND[PN_K] = 1", [
-                Call("PN_TRANSITIONS[PN_ARC_T[PN_K]].update",
+                Call("PN_TRANSITIONS[PN_ARC_T[PN_K]].addEnablingArc",
                      [("PARC", parc), place, ("WEIGHT", "PN_ARC_W[PN_K]"), ("PGATE", "0")])],
-                orelse=[Call("PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange",
+                orelse=[Call("PN_TRANSITIONS[PN_ARC_T[PN_K]].addFiringArc",
                              [("PARC", parc), place, ("DELTA", "PN_ARC_W[PN_K]")])]))
             out.append(For("PN_K", 1, len(plain), body))
         for k, (t, p, w, _kind) in enumerate(gated, start=len(plain) + 1):
@@ -229,12 +229,12 @@ class OopStyle:
             else:
                 out += _allocate("PN_PA", "PN_ARC")
                 parc = "PN_PA"
-            out.append(Call(f"PN_TRANSITIONS[{t + 1}].update", [("PARC", parc), ("PPLACE", f"ADR(PN_PLACES[{p + 1}])"),
+            out.append(Call(f"PN_TRANSITIONS[{t + 1}].addEnablingArc", [("PARC", parc), ("PPLACE", f"ADR(PN_PLACES[{p + 1}])"),
                                                                 ("WEIGHT", str(w)), ("PGATE", f"ADR({switch})")]))
         if links:
             body = [] if static else _allocate("PN_PL", "PN_LINK")
             plink = "ADR(PN_LINKS[PN_K])" if static else "PN_PL"
-            body.append(Call("PN_PLACES[PN_LINK_P[PN_K]].setArcs",
+            body.append(Call("PN_PLACES[PN_LINK_P[PN_K]].addConsumer",
                              [("PLINK", plink), ("PTRANS", "ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]])")]))
             out.append(For("PN_K", 1, len(links), body))
         return out

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import html
+import re
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -234,3 +235,29 @@ def test_a_watch_of_the_marking_by_name_shows_the_reference_marking(case, route)
         engine.scan(row)
         assert [read(f"Marking.{m}") for m in places] == list(want.marking), (k, route)
         assert [read(f"Faults.{m}") for m in faults] == list(want.faults), (k, route)
+
+
+# --- 3. method names that say what they do -------------------------------------------------------
+
+NET_METHODS = {"PN_TRANSITION": {"CLEARARCS", "ADDENABLINGARC", "ADDFIRINGARC", "MARKCANDIDATE", "ENABLED", "FIRE"},
+               "PN_PLACE": {"SETINITIALMARKING", "CLEARCONSUMERS", "ADDCONSUMER", "CANADD", "CHANGEMARKING"}}
+
+
+def test_the_oop_program_calls_the_net_library_by_its_method_names():
+    """Every method the program calls is one the library declares, and the library's are these."""
+    for _name, net, bounds in cases():
+        for alloc in ("static", "dynamic"):
+            project = generate(net, target="st", style="oop", alloc=alloc, bounds=bounds)
+            parsed = {}
+            for fname, data in project.files.items():
+                parsed.update(load_project_text(data.decode(), fname).pous)
+            for fb, methods in NET_METHODS.items():
+                assert {m.name.upper() for m in parsed[fb].methods} == methods, fb
+            text = project.files[f"{project.mapping['program']}.st"].decode()
+            called = set(re.findall(r"PN_TRANSITIONS\[[^\]]*\]+\.(\w+)\(", text))
+            called |= {f"place {m}" for m in re.findall(r"PN_PLACES\[[^\]]*\]+\.(\w+)\(", text)}
+            transition_calls = {c.upper() for c in called if not c.startswith("place ")}
+            place_calls = {c[len("place "):].upper() for c in called if c.startswith("place ")}
+            assert transition_calls and transition_calls <= NET_METHODS["PN_TRANSITION"]
+            assert place_calls and place_calls <= NET_METHODS["PN_PLACE"]
+            assert {"ADDENABLINGARC", "ADDFIRINGARC", "CLEARARCS"} <= transition_calls

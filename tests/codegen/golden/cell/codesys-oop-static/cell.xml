@@ -370,7 +370,7 @@ CONSUMERS := 0;</xhtml>
             </Method>
           </data>
           <data name="http://www.3s-software.com/plcopenxml/method" handleUnknown="implementation">
-            <Method name="setArcs" ObjectId="026d70ac-cc72-5874-9ba2-7334fec47711">
+            <Method name="addConsumer" ObjectId="0986c49a-9839-54ec-9211-231df227a950">
               <interface>
                 <inputVars>
                   <variable name="PLINK">
@@ -410,7 +410,7 @@ CONSUMERS := PLINK;</xhtml>
                 </ST>
               </body>
               <InterfaceAsPlainText>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml">METHOD setArcs
+                <xhtml xmlns="http://www.w3.org/1999/xhtml">METHOD addConsumer
 VAR_INPUT
     PLINK : POINTER TO PN_LINK; (* storage for the new list node *)
     PTRANS : POINTER TO PN_TRANSITION;
@@ -454,7 +454,7 @@ END_VAR</xhtml>
             </Method>
           </data>
           <data name="http://www.3s-software.com/plcopenxml/method" handleUnknown="implementation">
-            <Method name="updateMarking" ObjectId="21b3a673-b0e6-5034-8403-557d9405c559">
+            <Method name="changeMarking" ObjectId="345ef5e1-d508-5876-bf98-fc5fd4debc40">
               <interface>
                 <inputVars>
                   <variable name="DELTA">
@@ -495,7 +495,7 @@ END_IF</xhtml>
                 </ST>
               </body>
               <InterfaceAsPlainText>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml">METHOD updateMarking
+                <xhtml xmlns="http://www.w3.org/1999/xhtml">METHOD changeMarking
 VAR_INPUT
     DELTA : PN_MARKING;
 END_VAR
@@ -612,7 +612,7 @@ END_VAR</xhtml>
         </body>
         <addData>
           <data name="http://www.3s-software.com/plcopenxml/method" handleUnknown="implementation">
-            <Method name="setArcs" ObjectId="6d82136f-ccff-5440-845f-4b994a7aebc3">
+            <Method name="clearArcs" ObjectId="f4e8ef3c-9bc3-521d-b843-cfb4286e47f5">
               <interface>
                 <inputVars>
                   <variable name="GROUP_FLAG">
@@ -650,7 +650,9 @@ END_VAR</xhtml>
               </interface>
               <body>
                 <ST>
-                  <xhtml xmlns="http://www.w3.org/1999/xhtml">INPUTS := 0;
+                  <xhtml xmlns="http://www.w3.org/1999/xhtml">(* Empties both arc lists before they are built (again, after an online change), and connects the
+   transition to the group and phase flags it raises when it becomes a candidate. *)
+INPUTS := 0;
 CHANGES := 0;
 PGROUP := GROUP_FLAG;
 PPHASE := PHASE_FLAG;
@@ -659,7 +661,7 @@ OVERFLOW := FALSE;</xhtml>
                 </ST>
               </body>
               <InterfaceAsPlainText>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml">METHOD setArcs
+                <xhtml xmlns="http://www.w3.org/1999/xhtml">METHOD clearArcs
 VAR_INPUT
     GROUP_FLAG : POINTER TO BOOL;
     PHASE_FLAG : POINTER TO BOOL;
@@ -670,7 +672,7 @@ END_VAR</xhtml>
             </Method>
           </data>
           <data name="http://www.3s-software.com/plcopenxml/method" handleUnknown="implementation">
-            <Method name="update" ObjectId="985e1075-ed7b-59ab-adef-2c61bde3be8f">
+            <Method name="addEnablingArc" ObjectId="3501e2b6-23ed-518d-bbff-bd87b562b185">
               <interface>
                 <inputVars>
                   <variable name="PARC">
@@ -729,7 +731,7 @@ INPUTS := PARC;</xhtml>
                 </ST>
               </body>
               <InterfaceAsPlainText>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml">METHOD update
+                <xhtml xmlns="http://www.w3.org/1999/xhtml">METHOD addEnablingArc
 VAR_INPUT
     PARC : POINTER TO PN_ARC; (* storage for the new list node *)
     PPLACE : POINTER TO PN_PLACE;
@@ -741,7 +743,7 @@ END_VAR</xhtml>
             </Method>
           </data>
           <data name="http://www.3s-software.com/plcopenxml/method" handleUnknown="implementation">
-            <Method name="addChange" ObjectId="da7ece09-e89b-5d0d-ac7f-d0257d94d408">
+            <Method name="addFiringArc" ObjectId="4b9be424-62aa-576a-aeff-c74848e4f3d4">
               <interface>
                 <inputVars>
                   <variable name="PARC">
@@ -785,7 +787,7 @@ CHANGES := PARC;</xhtml>
                 </ST>
               </body>
               <InterfaceAsPlainText>
-                <xhtml xmlns="http://www.w3.org/1999/xhtml">METHOD addChange
+                <xhtml xmlns="http://www.w3.org/1999/xhtml">METHOD addFiringArc
 VAR_INPUT
     PARC : POINTER TO PN_ARC;
     PPLACE : POINTER TO PN_PLACE;
@@ -908,7 +910,7 @@ WHILE A &lt;&gt; 0 DO
 END_WHILE
 A := CHANGES;
 WHILE A &lt;&gt; 0 DO
-    A^.PLACE^.updateMarking(DELTA := A^.WEIGHT);
+    A^.PLACE^.changeMarking(DELTA := A^.WEIGHT);
     A := A^.NEXT;
 END_WHILE
 fire := TRUE;</xhtml>
@@ -1507,22 +1509,22 @@ IF PN_LINKED_AT &lt;&gt; ADR(PN_TRANSITIONS[1]) THEN
     END_FOR;
     FOR PN_K := 1 TO 5 DO
         CASE PN_T_PHASE[PN_K] OF
-        1: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_U[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_U), ARMED := PN_T_ARMED[PN_K]);
-        2: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_T[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_T), ARMED := PN_T_ARMED[PN_K]);
-        3: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_C[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_C), ARMED := PN_T_ARMED[PN_K]);
+        1: PN_TRANSITIONS[PN_K].clearArcs(GROUP_FLAG := ADR(PN_CG_U[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_U), ARMED := PN_T_ARMED[PN_K]);
+        2: PN_TRANSITIONS[PN_K].clearArcs(GROUP_FLAG := ADR(PN_CG_T[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_T), ARMED := PN_T_ARMED[PN_K]);
+        3: PN_TRANSITIONS[PN_K].clearArcs(GROUP_FLAG := ADR(PN_CG_C[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_C), ARMED := PN_T_ARMED[PN_K]);
         END_CASE;
     END_FOR;
     FOR PN_K := 1 TO 21 DO
         IF PN_ARC_KIND[PN_K] = 1 THEN
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].addEnablingArc(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
         ELSE
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].addFiringArc(PARC := ADR(PN_ARCS[PN_K]), PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
         END_IF;
     END_FOR;
     (* start: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
-    PN_TRANSITIONS[1].update(PARC := ADR(PN_ARCS[22]), PPLACE := ADR(PN_PLACES[6]), WEIGHT := 1, PGATE := ADR(POWER));
+    PN_TRANSITIONS[1].addEnablingArc(PARC := ADR(PN_ARCS[22]), PPLACE := ADR(PN_PLACES[6]), WEIGHT := 1, PGATE := ADR(POWER));
     FOR PN_K := 1 TO 6 DO
-        PN_PLACES[PN_LINK_P[PN_K]].setArcs(PLINK := ADR(PN_LINKS[PN_K]), PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
+        PN_PLACES[PN_LINK_P[PN_K]].addConsumer(PLINK := ADR(PN_LINKS[PN_K]), PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
     END_FOR;
 END_IF;
 (* 0. Faults are TRUE for one scan only *)
@@ -1765,14 +1767,14 @@ END_VAR</xhtml>
         <Object Name="PN_PLACE" ObjectId="3fdc38b0-83a6-59df-8d7d-376747fc0abf">
           <Object Name="setInitialMarking" ObjectId="9c1f756d-e20c-5cc8-9e91-1a77be9e6252" />
           <Object Name="clearConsumers" ObjectId="2a8c4f32-f74f-5ecc-a72f-b87c319c43b6" />
-          <Object Name="setArcs" ObjectId="026d70ac-cc72-5874-9ba2-7334fec47711" />
+          <Object Name="addConsumer" ObjectId="0986c49a-9839-54ec-9211-231df227a950" />
           <Object Name="canAdd" ObjectId="afae3693-1379-5cb0-a386-09848d51a8f7" />
-          <Object Name="updateMarking" ObjectId="21b3a673-b0e6-5034-8403-557d9405c559" />
+          <Object Name="changeMarking" ObjectId="345ef5e1-d508-5876-bf98-fc5fd4debc40" />
         </Object>
         <Object Name="PN_TRANSITION" ObjectId="cfd2236d-f68a-5083-91dc-73423272a1f0">
-          <Object Name="setArcs" ObjectId="6d82136f-ccff-5440-845f-4b994a7aebc3" />
-          <Object Name="update" ObjectId="985e1075-ed7b-59ab-adef-2c61bde3be8f" />
-          <Object Name="addChange" ObjectId="da7ece09-e89b-5d0d-ac7f-d0257d94d408" />
+          <Object Name="clearArcs" ObjectId="f4e8ef3c-9bc3-521d-b843-cfb4286e47f5" />
+          <Object Name="addEnablingArc" ObjectId="3501e2b6-23ed-518d-bbff-bd87b562b185" />
+          <Object Name="addFiringArc" ObjectId="4b9be424-62aa-576a-aeff-c74848e4f3d4" />
           <Object Name="markCandidate" ObjectId="c5f73512-0515-5faa-81d3-4ebf52d58160" />
           <Object Name="enabled" ObjectId="8930bd9e-ebb7-5921-970f-2452c1522acb" />
           <Object Name="fire" ObjectId="bfd10d7e-dba8-535c-b8ba-8cfdc449a022" />

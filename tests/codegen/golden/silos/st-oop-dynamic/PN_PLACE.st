@@ -21,7 +21,7 @@ METHOD clearConsumers
 (* Empties the consumer list before it is built (again, after an online change). *)
 CONSUMERS := 0;
 END_METHOD
-METHOD setArcs
+METHOD addConsumer
 VAR_INPUT
     PLINK : POINTER TO PN_LINK; (* storage for the new list node *)
     PTRANS : POINTER TO PN_TRANSITION;
@@ -38,7 +38,7 @@ END_VAR
 (* FALSE when adding DELTA tokens would overflow the marking type. *)
 canAdd := (DELTA <= 0) OR (MARKING <= MAX_TOKENS - DELTA);
 END_METHOD
-METHOD updateMarking
+METHOD changeMarking
 VAR_INPUT
     DELTA : PN_MARKING;
 END_VAR

@@ -95,8 +95,8 @@ IF NOT PN_READY THEN
     END_FOR;
     FOR PN_K := 1 TO 22 DO
         CASE PN_T_PHASE[PN_K] OF
-        1: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_U[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_U), ARMED := PN_T_ARMED[PN_K]);
-        3: PN_TRANSITIONS[PN_K].setArcs(GROUP_FLAG := ADR(PN_CG_C[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_C), ARMED := PN_T_ARMED[PN_K]);
+        1: PN_TRANSITIONS[PN_K].clearArcs(GROUP_FLAG := ADR(PN_CG_U[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_U), ARMED := PN_T_ARMED[PN_K]);
+        3: PN_TRANSITIONS[PN_K].clearArcs(GROUP_FLAG := ADR(PN_CG_C[PN_T_GROUP[PN_K]]), PHASE_FLAG := ADR(PN_ANY_C), ARMED := PN_T_ARMED[PN_K]);
         END_CASE;
     END_FOR;
     FOR PN_K := 1 TO 82 DO
@@ -106,9 +106,9 @@ IF NOT PN_READY THEN
             RETURN;
         END_IF;
         IF PN_ARC_KIND[PN_K] = 1 THEN
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].update(PARC := PN_PA, PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].addEnablingArc(PARC := PN_PA, PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), WEIGHT := PN_ARC_W[PN_K], PGATE := 0);
         ELSE
-            PN_TRANSITIONS[PN_ARC_T[PN_K]].addChange(PARC := PN_PA, PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
+            PN_TRANSITIONS[PN_ARC_T[PN_K]].addFiringArc(PARC := PN_PA, PPLACE := ADR(PN_PLACES[PN_ARC_P[PN_K]]), DELTA := PN_ARC_W[PN_K]);
         END_IF;
     END_FOR;
     (* REQ_MIX4: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
@@ -117,21 +117,21 @@ IF NOT PN_READY THEN
         PN_ALLOC_FAULT := TRUE;
         RETURN;
     END_IF;
-    PN_TRANSITIONS[4].update(PARC := PN_PA, PPLACE := ADR(PN_PLACES[26]), WEIGHT := 1, PGATE := ADR(POWER));
+    PN_TRANSITIONS[4].addEnablingArc(PARC := PN_PA, PPLACE := ADR(PN_PLACES[26]), WEIGHT := 1, PGATE := ADR(POWER));
     (* REQ_MIX3: arc from switchable monitor mon_power, restricts while POWER is TRUE *)
     PN_PA := __NEW(PN_ARC);
     IF PN_PA = 0 THEN
         PN_ALLOC_FAULT := TRUE;
         RETURN;
     END_IF;
-    PN_TRANSITIONS[9].update(PARC := PN_PA, PPLACE := ADR(PN_PLACES[26]), WEIGHT := 1, PGATE := ADR(POWER));
+    PN_TRANSITIONS[9].addEnablingArc(PARC := PN_PA, PPLACE := ADR(PN_PLACES[26]), WEIGHT := 1, PGATE := ADR(POWER));
     FOR PN_K := 1 TO 16 DO
         PN_PL := __NEW(PN_LINK);
         IF PN_PL = 0 THEN
             PN_ALLOC_FAULT := TRUE;
             RETURN;
         END_IF;
-        PN_PLACES[PN_LINK_P[PN_K]].setArcs(PLINK := PN_PL, PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
+        PN_PLACES[PN_LINK_P[PN_K]].addConsumer(PLINK := PN_PL, PTRANS := ADR(PN_TRANSITIONS[PN_LINK_T[PN_K]]));
     END_FOR;
 END_IF;
 IF PN_ALLOC_FAULT THEN

@@ -17,12 +17,14 @@ VAR
     PGROUP : POINTER TO BOOL; (* group flag of the coordination program *)
     PPHASE : POINTER TO BOOL; (* phase flag of the coordination program *)
 END_VAR
-METHOD setArcs
+METHOD clearArcs
 VAR_INPUT
     GROUP_FLAG : POINTER TO BOOL;
     PHASE_FLAG : POINTER TO BOOL;
     ARMED : BOOL; (* initial candidate flag *)
 END_VAR
+(* Empties both arc lists before they are built (again, after an online change), and connects the
+   transition to the group and phase flags it raises when it becomes a candidate. *)
 INPUTS := 0;
 CHANGES := 0;
 PGROUP := GROUP_FLAG;
@@ -30,7 +32,7 @@ PPHASE := PHASE_FLAG;
 CANDIDATE := ARMED;
 OVERFLOW := FALSE;
 END_METHOD
-METHOD update
+METHOD addEnablingArc
 VAR_INPUT
     PARC : POINTER TO PN_ARC; (* storage for the new list node *)
     PPLACE : POINTER TO PN_PLACE;
@@ -44,7 +46,7 @@ PARC^.GATE := PGATE;
 PARC^.NEXT := INPUTS;
 INPUTS := PARC;
 END_METHOD
-METHOD addChange
+METHOD addFiringArc
 VAR_INPUT
     PARC : POINTER TO PN_ARC;
     PPLACE : POINTER TO PN_PLACE;
@@ -101,7 +103,7 @@ WHILE A <> 0 DO
 END_WHILE
 A := CHANGES;
 WHILE A <> 0 DO
-    A^.PLACE^.updateMarking(DELTA := A^.WEIGHT);
+    A^.PLACE^.changeMarking(DELTA := A^.WEIGHT);
     A := A^.NEXT;
 END_WHILE
 fire := TRUE;

@@ -86,7 +86,7 @@ class CallsMixin:
             tmp = ctx.temp("f")
             ctx.pre.append(f"{tmp} = {inst}")
             inst = tmp
-        outs = []
+        outs, given = [], set()
         for a in e.args:
             if a.name is None:
                 raise ctx.err(f"calls of function block '{t.name}' need named arguments (IN := ...)", a.pos)
@@ -99,6 +99,7 @@ class CallsMixin:
                 if a.value is not None:
                     outs.append((vi, a))
                 continue
+            given.add(vi.name)
             if vi.type.kind == "vla":
                 ctx.pre.append(f"{inst}.{vi.pyname} = {self.vla_arg(vi, a, ctx)}")
                 continue
@@ -107,12 +108,20 @@ class CallsMixin:
                 p = target.ptr()
                 if p is None:
                     raise ctx.err(f"VAR_IN_OUT '{a.name}' needs a variable", a.pos)
+                if vi.type.kind == "fb" and not (isinstance(target.type, T.PouT)
+                                                 and target.type.derives_from(vi.type)):
+                    raise ctx.err(f"VAR_IN_OUT '{a.name}' of '{t.name}' takes an instance of {vi.type.name}, "
+                                  f"not of {target.type.name}", a.pos)
                 ctx.pre.append(f"{inst}.{vi.pyname} = {p}")
                 continue
             if vi.section != "VAR_INPUT":
                 raise ctx.err(f"'{a.name}' is not an input of '{t.name}'", a.pos)
             code, vt = self.expr(a.value, ctx)
             ctx.pre.append(f"{inst}.{vi.pyname} = {self.convert(code, vt, vi.type, ctx)}")
+        # IEC 61131-3: a VAR_IN_OUT is connected at every call (it is a reference the call lends)
+        missing = [v.name for v in t.vars.values() if v.section == "VAR_IN_OUT" and v.name not in given]
+        if missing:
+            raise ctx.err(f"VAR_IN_OUT '{missing[0]}' of '{t.name}' must be given at every call", e.pos)
         ctx.pre.append(f"{inst}._body()")
         for vi, a in outs:
             target = self.lvalue(a.value, ctx)

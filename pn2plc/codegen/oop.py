@@ -22,7 +22,7 @@ from pn2plc import iec
 from pn2plc.codegen.library import net_runtime
 from pn2plc.codegen.plan import NetPlan
 from pn2plc.codegen.scan import flag_declarations, if_else, negated, run_length, timer_array, timer_element
-from pn2plc.codegen.statements import Assign, Call, Case, Comment, For, Return, if_
+from pn2plc.codegen.statements import Assign, Call, Case, Comment, For, Inline, Return, if_
 
 # VAR_OUTPUT of the dynamic allocation: TRUE when __NEW returned 0 and the program does nothing,
 # so that an HMI can say why.
@@ -59,7 +59,8 @@ class OopStyle:
         return negated(self.enabled(plan, t))
 
     def mark(self, plan: NetPlan, targets) -> list:
-        return [Call(f"PN_TRANSITIONS[{t + 1}].markCandidate") for t in dict.fromkeys(targets)]
+        calls = [Call(f"PN_TRANSITIONS[{t + 1}].markCandidate") for t in dict.fromkeys(targets)]
+        return [Inline(calls)] if len(calls) > 1 else calls
 
     def after_fire(self, plan: NetPlan, t: int) -> list:
         tr = plan.net.transitions[t]

@@ -6,7 +6,7 @@ A method writes its node's lines; what it returns is not used."""
 from __future__ import annotations
 
 from pn2plc.codegen.names import comment_text
-from pn2plc.codegen.statements import Assign, Call, Case, Comment, For, Here, If, Return
+from pn2plc.codegen.statements import Assign, Call, Case, Comment, For, Here, If, Inline, Return
 
 
 class Lines:
@@ -58,7 +58,7 @@ class StPrinter:
         self.out = out
         self.record = record  # record((kind, key), line) for each tag of a node's element
         self._methods = {Assign: self.assign, If: self.if_, For: self.for_, Call: self.call, Case: self.case,
-                         Return: self.return_, Comment: self.comment, Here: self.here}
+                         Return: self.return_, Inline: self.inline, Comment: self.comment, Here: self.here}
 
     def print(self, nodes) -> None:
         """Print ``nodes`` in order; a tagged node's line is the first line it prints, recorded
@@ -116,6 +116,12 @@ class StPrinter:
         inner = Lines()
         type(self)(inner).print((statement,))
         self.out(f"{label}: {inner.text()}")
+
+    def inline(self, node: Inline) -> int:
+        """The statements on one line, each printed as this printer prints it."""
+        inner = Lines()
+        type(self)(inner).print(node.statements)
+        return self.out(" ".join(line.strip() for line in inner.text().split("\n")))
 
     def return_(self, node: Return) -> int:
         return self.out(f"RETURN;  (* {comment_text(node.comment)} *)" if node.comment else "RETURN;")

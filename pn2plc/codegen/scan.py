@@ -18,7 +18,7 @@ from pn2plc import iec
 from pn2plc.codegen.plan import GROUP_SIZE, NetPlan
 from pn2plc.codegen.printer import Lines
 from pn2plc.codegen.standard_fbs import standard_call
-from pn2plc.codegen.statements import Assign, Call, Comment, For, Here, if_
+from pn2plc.codegen.statements import Assign, Call, Comment, For, Here, Inline, if_
 from pn2plc.model import RISING, TIMED, UNCONTROLLABLE, format_duration
 
 PHASE_NAMES = {"U": "uncontrollable", "T": "timed", "C": "controllable"}
@@ -177,7 +177,7 @@ def transition_statement(plan: NetPlan, style, t: int, phase: str, g: int, fired
             Call(timer, [("IN", timing), ("PT", pt)]),
             if_(f"{timer}.Q", [Call(timer, [("IN", FALSE), ("PT", pt)]), Assign(timing, FALSE), *fired(t)]),
             # still running: evaluate again next scan
-            if_(timing, [Assign(group_flag(phase, g), TRUE), Assign(any_flag(phase), TRUE)]),
+            if_(timing, [Inline([Assign(group_flag(phase, g), TRUE), Assign(any_flag(phase), TRUE)])]),
         ], element=evaluate)
     if tr.kind == UNCONTROLLABLE and tr.edge == RISING:
         body = [if_else(style.enabled(plan, t), fired(t), [
@@ -246,7 +246,8 @@ def run_length(values) -> str:
 
 
 def mark_statements(plan: NetPlan, targets, flag) -> list:
-    """Statements that set the candidate flags of ``targets`` plus their group and phase flags."""
+    """Statements that set the candidate flags of ``targets`` plus their group and phase flags,
+    on one line: the bookkeeping of a firing or an event does not take a line per flag."""
     statements = []
     groups, phases = [], []
     for t in dict.fromkeys(targets):
@@ -258,7 +259,7 @@ def mark_statements(plan: NetPlan, targets, flag) -> list:
             phases.append(phase)
     statements += [Assign(group_flag(p, g), TRUE) for p, g in groups]
     statements += [Assign(any_flag(p), TRUE) for p in phases]
-    return statements
+    return [Inline(statements)] if len(statements) > 1 else statements
 
 
 __all__ = ["Lines", "if_else", "negated", "fault_flag", "scan_statements", "line_recorder", "pointer_bindings", "timer_array", "timer_element",

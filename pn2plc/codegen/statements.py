@@ -71,6 +71,16 @@ class Return(Node):
         self.comment, self.element = comment, element
 
 
+class Inline(Node):
+    """Several short statements on one line (``a := TRUE; b := TRUE;``): bookkeeping that would
+    otherwise take a line each. The statements carry no tags of their own."""
+
+    __slots__ = ("statements",)
+
+    def __init__(self, statements, element=None):
+        self.statements, self.element = statements, element
+
+
 class Comment(Node):
     """``(* text *)``; the printer makes the text comment-safe."""
 
@@ -89,4 +99,4 @@ class Here(Node):
         self.element = element
 
 
-__all__ = ["Node", "Assign", "If", "if_", "For", "Call", "Case", "Return", "Comment", "Here"]
+__all__ = ["Node", "Assign", "If", "if_", "For", "Call", "Case", "Return", "Inline", "Comment", "Here"]

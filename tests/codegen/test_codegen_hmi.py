@@ -261,3 +261,29 @@ def test_the_oop_program_calls_the_net_library_by_its_method_names():
             assert transition_calls and transition_calls <= NET_METHODS["PN_TRANSITION"]
             assert place_calls and place_calls <= NET_METHODS["PN_PLACE"]
             assert {"ADDENABLINGARC", "ADDFIRINGARC", "CLEARARCS"} <= transition_calls
+
+
+# --- 5. the bookkeeping of a firing on one line -------------------------------------------------
+
+def test_the_candidate_bookkeeping_of_a_firing_or_an_event_is_one_line():
+    """The flags a firing or an event raises (candidate, group, phase) share one line: no line of
+    the scan is a group or phase flag raised on its own, and those lines parse as statements."""
+    for _name, net, bounds in cases():
+        for style in ("flat", "oop"):
+            project = generate(net, target="st", style=style, bounds=bounds)
+            text = project.files[f"{project.mapping['program']}.st"].decode()
+            scan = text[text.index("(* 0. ") if "(* 0. " in text else text.index("(* 1. "):]
+            lines = [line.strip() for line in scan.split("\n")]
+            alone = [line for line in lines if re.fullmatch(r"PN_(CG_[UTC]\[\d+\]|ANY_[UTC]) := TRUE;", line)]
+            assert alone == [], (style, alone[:3])
+            folded = [line for line in lines if line.count(":= TRUE;") > 1 or line.count("markCandidate();") > 1]
+            assert folded, style
+            if style == "flat":
+                assert all(re.fullmatch(r"PN_CAND\[\d+\] := TRUE;( PN_CAND\[\d+\] := TRUE;)*"
+                                        r"( PN_CG_[UTC]\[\d+\] := TRUE;)*( PN_ANY_[UTC] := TRUE;)+", line)
+                           or re.fullmatch(r"PN_CG_[UTC]\[\d+\] := TRUE; PN_ANY_[UTC] := TRUE;", line)
+                           for line in folded), style
+    # the statement parser reads such a line as its statements
+    from pn2plc.st.parser import parse_statements
+
+    assert len(parse_statements("PN_CAND[1] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;")) == 3

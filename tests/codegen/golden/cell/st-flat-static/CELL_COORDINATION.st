@@ -58,33 +58,25 @@ IF (DRV1.RUNOK <> PN_MEM[1]) OR (LOW <> PN_MEM[2]) OR (GO <> PN_MEM[3]) OR (POWE
     IF DRV1.RUNOK <> PN_MEM[1] THEN
         PN_MEM[1] := DRV1.RUNOK;
         IF DRV1.RUNOK THEN
-            PN_CAND[2] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[2] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF LOW <> PN_MEM[2] THEN
         PN_MEM[2] := LOW;
         IF LOW THEN
-            PN_CAND[4] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[4] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF GO <> PN_MEM[3] THEN
         PN_MEM[3] := GO;
         IF GO THEN
-            PN_CAND[1] := TRUE;
-            PN_CG_C[1] := TRUE;
-            PN_ANY_C := TRUE;
+            PN_CAND[1] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
         END_IF;
     END_IF;
     IF POWER <> PN_MEM[4] THEN
         PN_MEM[4] := POWER;
         IF NOT POWER THEN
-            PN_CAND[1] := TRUE;
-            PN_CG_C[1] := TRUE;
-            PN_ANY_C := TRUE;
+            PN_CAND[1] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
         END_IF;
     END_IF;
 END_IF;
@@ -104,13 +96,7 @@ IF PN_ANY_U THEN
                     Marking.busy := Marking.busy - 1;
                     Marking.done := Marking.done + 1;
                     Marking.mon_cap := Marking.mon_cap + 1;
-                    PN_CAND[3] := TRUE;
-                    PN_CAND[5] := TRUE;
-                    PN_CAND[1] := TRUE;
-                    PN_CG_T[1] := TRUE;
-                    PN_CG_C[1] := TRUE;
-                    PN_ANY_T := TRUE;
-                    PN_ANY_C := TRUE;
+                    PN_CAND[3] := TRUE; PN_CAND[5] := TRUE; PN_CAND[1] := TRUE; PN_CG_T[1] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_T := TRUE; PN_ANY_C := TRUE;
                 END_IF;
             ELSE
                 Faults.finish := TRUE;
@@ -128,12 +114,7 @@ IF PN_ANY_U THEN
                 ELSE
                     Marking.idle := Marking.idle + 1;
                     Marking.stock := Marking.stock - 2;
-                    PN_CAND[4] := TRUE;
-                    PN_CAND[1] := TRUE;
-                    PN_CG_U[1] := TRUE;
-                    PN_CG_C[1] := TRUE;
-                    PN_ANY_U := TRUE;
-                    PN_ANY_C := TRUE;
+                    PN_CAND[4] := TRUE; PN_CAND[1] := TRUE; PN_CG_U[1] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_U := TRUE; PN_ANY_C := TRUE;
                 END_IF;
             END_IF;
         END_IF;
@@ -159,17 +140,11 @@ IF PN_ANY_T THEN
                     Marking.idle := Marking.idle + 1;
                     Marking.done := Marking.done - 1;
                     Marking.mon_power := Marking.mon_power + 1;
-                    PN_CAND[3] := TRUE;
-                    PN_CAND[1] := TRUE;
-                    PN_CG_T[1] := TRUE;
-                    PN_CG_C[1] := TRUE;
-                    PN_ANY_T := TRUE;
-                    PN_ANY_C := TRUE;
+                    PN_CAND[3] := TRUE; PN_CAND[1] := TRUE; PN_CG_T[1] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_T := TRUE; PN_ANY_C := TRUE;
                 END_IF;
             END_IF;
             IF PN_TIMING[1] THEN
-                PN_CG_T[1] := TRUE;
-                PN_ANY_T := TRUE;
+                PN_CG_T[1] := TRUE; PN_ANY_T := TRUE;
             END_IF;
         END_IF;
     END_IF;
@@ -192,13 +167,7 @@ IF PN_ANY_C THEN
                     Marking.stock := Marking.stock + 3;
                     Marking.mon_power := Marking.mon_power + 1;
                     deliver := TRUE;
-                    PN_CAND[5] := TRUE;
-                    PN_CAND[4] := TRUE;
-                    PN_CAND[1] := TRUE;
-                    PN_CG_C[1] := TRUE;
-                    PN_CG_U[1] := TRUE;
-                    PN_ANY_C := TRUE;
-                    PN_ANY_U := TRUE;
+                    PN_CAND[5] := TRUE; PN_CAND[4] := TRUE; PN_CAND[1] := TRUE; PN_CG_C[1] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_C := TRUE; PN_ANY_U := TRUE;
                 END_IF;
             END_IF;
         END_IF;
@@ -216,9 +185,7 @@ IF PN_ANY_C THEN
                     Marking.mon_cap := Marking.mon_cap - 1;
                     Marking.mon_power := Marking.mon_power - 1;
                     start := TRUE;
-                    PN_CAND[1] := TRUE;
-                    PN_CG_C[1] := TRUE;
-                    PN_ANY_C := TRUE;
+                    PN_CAND[1] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
                 END_IF;
             END_IF;
         END_IF;

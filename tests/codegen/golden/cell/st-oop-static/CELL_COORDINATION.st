@@ -199,8 +199,7 @@ IF PN_ANY_T THEN
                 END_IF;
             END_IF;
             IF PN_TIMING[1] THEN
-                PN_CG_T[1] := TRUE;
-                PN_ANY_T := TRUE;
+                PN_CG_T[1] := TRUE; PN_ANY_T := TRUE;
             END_IF;
         END_IF;
     END_IF;

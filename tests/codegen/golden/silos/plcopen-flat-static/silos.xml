@@ -645,106 +645,79 @@ IF (FIL1.FILLOK &lt;&gt; PN_MEM[1]) OR (EMP1.EMPTYOK &lt;&gt; PN_MEM[2]) OR (FIL
     IF FIL1.FILLOK &lt;&gt; PN_MEM[1] THEN
         PN_MEM[1] := FIL1.FILLOK;
         IF FIL1.FILLOK THEN
-            PN_CAND[11] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[11] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF EMP1.EMPTYOK &lt;&gt; PN_MEM[2] THEN
         PN_MEM[2] := EMP1.EMPTYOK;
         IF EMP1.EMPTYOK THEN
-            PN_CAND[12] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[12] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF FIL4.FILLOK &lt;&gt; PN_MEM[3] THEN
         PN_MEM[3] := FIL4.FILLOK;
         IF FIL4.FILLOK THEN
-            PN_CAND[13] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[13] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF HEA4.HEATOK &lt;&gt; PN_MEM[4] THEN
         PN_MEM[4] := HEA4.HEATOK;
         IF HEA4.HEATOK THEN
-            PN_CAND[14] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[14] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF MIX4.MIXOK &lt;&gt; PN_MEM[5] THEN
         PN_MEM[5] := MIX4.MIXOK;
         IF MIX4.MIXOK THEN
-            PN_CAND[15] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[15] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF EMP4.EMPTYOK &lt;&gt; PN_MEM[6] THEN
         PN_MEM[6] := EMP4.EMPTYOK;
         IF EMP4.EMPTYOK THEN
-            PN_CAND[16] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[16] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF FIL2.FILLOK &lt;&gt; PN_MEM[7] THEN
         PN_MEM[7] := FIL2.FILLOK;
         IF FIL2.FILLOK THEN
-            PN_CAND[17] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[17] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF HEA2.HEATOK &lt;&gt; PN_MEM[8] THEN
         PN_MEM[8] := HEA2.HEATOK;
         IF HEA2.HEATOK THEN
-            PN_CAND[18] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[18] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF EMP2.EMPTYOK &lt;&gt; PN_MEM[9] THEN
         PN_MEM[9] := EMP2.EMPTYOK;
         IF EMP2.EMPTYOK THEN
-            PN_CAND[19] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[19] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF FIL3.FILLOK &lt;&gt; PN_MEM[10] THEN
         PN_MEM[10] := FIL3.FILLOK;
         IF FIL3.FILLOK THEN
-            PN_CAND[20] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[20] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF MIX3.MIXOK &lt;&gt; PN_MEM[11] THEN
         PN_MEM[11] := MIX3.MIXOK;
         IF MIX3.MIXOK THEN
-            PN_CAND[21] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[21] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF EMP3.EMPTYOK &lt;&gt; PN_MEM[12] THEN
         PN_MEM[12] := EMP3.EMPTYOK;
         IF EMP3.EMPTYOK THEN
-            PN_CAND[22] := TRUE;
-            PN_CG_U[1] := TRUE;
-            PN_ANY_U := TRUE;
+            PN_CAND[22] := TRUE; PN_CG_U[1] := TRUE; PN_ANY_U := TRUE;
         END_IF;
     END_IF;
     IF POWER &lt;&gt; PN_MEM[13] THEN
         PN_MEM[13] := POWER;
         IF NOT POWER THEN
-            PN_CAND[4] := TRUE;
-            PN_CAND[9] := TRUE;
-            PN_CG_C[1] := TRUE;
-            PN_ANY_C := TRUE;
+            PN_CAND[4] := TRUE; PN_CAND[9] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
         END_IF;
     END_IF;
 END_IF;
@@ -759,9 +732,7 @@ IF PN_ANY_U THEN
             IF (Marking.S1_filling &gt;= 1) THEN
                 Marking.S1_filling := Marking.S1_filling - 1;
                 Marking.S1_full := Marking.S1_full + 1;
-                PN_CAND[2] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[2] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_FIL1 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -774,9 +745,7 @@ IF PN_ANY_U THEN
             IF (Marking.S1_emptying &gt;= 1) THEN
                 Marking.S1_emptying := Marking.S1_emptying - 1;
                 Marking.S1_emptied := Marking.S1_emptied + 1;
-                PN_CAND[3] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[3] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_EMP1 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -789,9 +758,7 @@ IF PN_ANY_U THEN
             IF (Marking.S4_filling &gt;= 1) THEN
                 Marking.S4_filling := Marking.S4_filling - 1;
                 Marking.S4_filled := Marking.S4_filled + 1;
-                PN_CAND[3] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[3] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_FIL4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -804,9 +771,7 @@ IF PN_ANY_U THEN
             IF (Marking.S4_heating &gt;= 1) THEN
                 Marking.S4_heating := Marking.S4_heating - 1;
                 Marking.S4_hot := Marking.S4_hot + 1;
-                PN_CAND[4] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[4] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_HEA4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -820,11 +785,7 @@ IF PN_ANY_U THEN
                 Marking.S4_mixing := Marking.S4_mixing - 1;
                 Marking.S4_mixed := Marking.S4_mixed + 1;
                 Marking.mon_power := Marking.mon_power + 1;
-                PN_CAND[5] := TRUE;
-                PN_CAND[4] := TRUE;
-                PN_CAND[9] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[5] := TRUE; PN_CAND[4] := TRUE; PN_CAND[9] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_MIX4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -837,9 +798,7 @@ IF PN_ANY_U THEN
             IF (Marking.S4_emptying &gt;= 1) THEN
                 Marking.S1_ready := Marking.S1_ready + 1;
                 Marking.S4_emptying := Marking.S4_emptying - 1;
-                PN_CAND[1] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[1] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_EMP4 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -852,9 +811,7 @@ IF PN_ANY_U THEN
             IF (Marking.S2_filling &gt;= 1) THEN
                 Marking.S2_filling := Marking.S2_filling - 1;
                 Marking.S2_full := Marking.S2_full + 1;
-                PN_CAND[7] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[7] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_FIL2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -867,9 +824,7 @@ IF PN_ANY_U THEN
             IF (Marking.S2_heating &gt;= 1) THEN
                 Marking.S2_heating := Marking.S2_heating - 1;
                 Marking.S2_hot := Marking.S2_hot + 1;
-                PN_CAND[8] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[8] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_HEA2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -882,9 +837,7 @@ IF PN_ANY_U THEN
             IF (Marking.S2_emptying &gt;= 1) THEN
                 Marking.S2_emptying := Marking.S2_emptying - 1;
                 Marking.S2_emptied := Marking.S2_emptied + 1;
-                PN_CAND[9] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[9] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_EMP2 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -897,9 +850,7 @@ IF PN_ANY_U THEN
             IF (Marking.S3_filling &gt;= 1) THEN
                 Marking.S3_filling := Marking.S3_filling - 1;
                 Marking.S3_filled := Marking.S3_filled + 1;
-                PN_CAND[9] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[9] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_FIL3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -913,11 +864,7 @@ IF PN_ANY_U THEN
                 Marking.S3_mixing := Marking.S3_mixing - 1;
                 Marking.S3_mixed := Marking.S3_mixed + 1;
                 Marking.mon_power := Marking.mon_power + 1;
-                PN_CAND[10] := TRUE;
-                PN_CAND[4] := TRUE;
-                PN_CAND[9] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[10] := TRUE; PN_CAND[4] := TRUE; PN_CAND[9] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_MIX3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -930,9 +877,7 @@ IF PN_ANY_U THEN
             IF (Marking.S3_emptying &gt;= 1) THEN
                 Marking.S2_ready := Marking.S2_ready + 1;
                 Marking.S3_emptying := Marking.S3_emptying - 1;
-                PN_CAND[6] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[6] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             ELSE
                 Faults.END_EMP3 := TRUE;
                 FAULT_COUNT := FAULT_COUNT + 1;
@@ -954,9 +899,7 @@ IF PN_ANY_C THEN
                 Marking.S1_ready := Marking.S1_ready - 1;
                 Marking.S1_filling := Marking.S1_filling + 1;
                 REQ_FIL1 := TRUE;
-                PN_CAND[1] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[1] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t2 REQ_POUR_S1_S4 [controllable, priority 1]: pre S1_full*1, mon_pipe*1; post S4_filling*1, S1_emptying*1 *)
@@ -969,9 +912,7 @@ IF PN_ANY_C THEN
                 Marking.S1_emptying := Marking.S1_emptying + 1;
                 Marking.mon_pipe := Marking.mon_pipe - 1;
                 REQ_POUR_S1_S4 := TRUE;
-                PN_CAND[2] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[2] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t3 REQ_HEA4 [controllable, priority 2]: pre S4_filled*1, S1_emptied*1; post S4_heating*1, mon_pipe*1 *)
@@ -984,11 +925,7 @@ IF PN_ANY_C THEN
                 Marking.S4_heating := Marking.S4_heating + 1;
                 Marking.mon_pipe := Marking.mon_pipe + 1;
                 REQ_HEA4 := TRUE;
-                PN_CAND[3] := TRUE;
-                PN_CAND[2] := TRUE;
-                PN_CAND[8] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[3] := TRUE; PN_CAND[2] := TRUE; PN_CAND[8] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t4 REQ_MIX4 [controllable, priority 3]: pre S4_hot*1, mon_power*1; post S4_mixing*1 *)
@@ -1000,9 +937,7 @@ IF PN_ANY_C THEN
                 Marking.S4_mixing := Marking.S4_mixing + 1;
                 Marking.mon_power := Marking.mon_power - 1;
                 REQ_MIX4 := TRUE;
-                PN_CAND[4] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[4] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t5 REQ_EMP4 [controllable, priority 4]: pre S4_mixed*1; post S4_emptying*1 *)
@@ -1013,9 +948,7 @@ IF PN_ANY_C THEN
                 Marking.S4_mixed := Marking.S4_mixed - 1;
                 Marking.S4_emptying := Marking.S4_emptying + 1;
                 REQ_EMP4 := TRUE;
-                PN_CAND[5] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[5] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t6 REQ_FIL2 [controllable, priority 5]: pre S2_ready*1; post S2_filling*1 *)
@@ -1026,9 +959,7 @@ IF PN_ANY_C THEN
                 Marking.S2_ready := Marking.S2_ready - 1;
                 Marking.S2_filling := Marking.S2_filling + 1;
                 REQ_FIL2 := TRUE;
-                PN_CAND[6] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[6] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t7 REQ_HEA2 [controllable, priority 6]: pre S2_full*1; post S2_heating*1 *)
@@ -1039,9 +970,7 @@ IF PN_ANY_C THEN
                 Marking.S2_full := Marking.S2_full - 1;
                 Marking.S2_heating := Marking.S2_heating + 1;
                 REQ_HEA2 := TRUE;
-                PN_CAND[7] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[7] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t8 REQ_POUR_S2_S3 [controllable, priority 7]: pre S2_hot*1, mon_pipe*1; post S3_filling*1, S2_emptying*1 *)
@@ -1054,9 +983,7 @@ IF PN_ANY_C THEN
                 Marking.S2_emptying := Marking.S2_emptying + 1;
                 Marking.mon_pipe := Marking.mon_pipe - 1;
                 REQ_POUR_S2_S3 := TRUE;
-                PN_CAND[8] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[8] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t9 REQ_MIX3 [controllable, priority 8]: pre S3_filled*1, S2_emptied*1, mon_power*1; post S3_mixing*1, mon_pipe*1 *)
@@ -1070,11 +997,7 @@ IF PN_ANY_C THEN
                 Marking.mon_pipe := Marking.mon_pipe + 1;
                 Marking.mon_power := Marking.mon_power - 1;
                 REQ_MIX3 := TRUE;
-                PN_CAND[9] := TRUE;
-                PN_CAND[2] := TRUE;
-                PN_CAND[8] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[9] := TRUE; PN_CAND[2] := TRUE; PN_CAND[8] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             END_IF;
         END_IF;
         (* t10 REQ_EMP3 [controllable, priority 9]: pre S3_mixed*1; post S3_emptying*1 *)
@@ -1085,9 +1008,7 @@ IF PN_ANY_C THEN
                 Marking.S3_mixed := Marking.S3_mixed - 1;
                 Marking.S3_emptying := Marking.S3_emptying + 1;
                 REQ_EMP3 := TRUE;
-                PN_CAND[10] := TRUE;
-                PN_CG_C[1] := TRUE;
-                PN_ANY_C := TRUE;
+                PN_CAND[10] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
             END_IF;
         END_IF;
     END_IF;

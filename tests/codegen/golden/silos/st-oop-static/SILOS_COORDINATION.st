@@ -202,8 +202,7 @@ IF (FIL1.FILLOK <> PN_MEM[1]) OR (EMP1.EMPTYOK <> PN_MEM[2]) OR (FIL4.FILLOK <> 
     IF POWER <> PN_MEM[13] THEN
         PN_MEM[13] := POWER;
         IF NOT POWER THEN
-            PN_TRANSITIONS[4].markCandidate();
-            PN_TRANSITIONS[9].markCandidate();
+            PN_TRANSITIONS[4].markCandidate(); PN_TRANSITIONS[9].markCandidate();
         END_IF;
     END_IF;
 END_IF;

@@ -139,7 +139,7 @@ def test_the_program_declares_them_and_the_header_does_not_list_them_as_external
     text = project.files["CELL_COORDINATION.st"].decode()
     assert "T1 : TON := (PT := T#50ms);" in text
     assert "FUNCTION_BLOCK TON" not in text and "External FB types" not in text
-    assert list(project.files) == ["CELL_COORDINATION.st"]  # nothing shipped for TON
+    assert list(project.files) == ["CELL_MARKING.st", "CELL_FAULTS.st", "CELL_COORDINATION.st"]  # none for TON
     assert "IN held from its request until T1.Q is TRUE" in text
     assert "external FB types (not in library/, declared and called only): none" in project.report
     assert project.mapping["instances"]["T1"]["external"] is False

@@ -80,7 +80,9 @@ def test_a_zero_delay_is_said_up_front_by_generate_iec_and_verify_native(toolcha
     assert main(["generate", str(path), "--target", "iec", "-o", str(tmp_path / "out")]) == 0
     err = capsys.readouterr().err
     assert "warning: timed transition NOW has a 0 ms delay: matiec's TON" in err
-    main(["verify", str(path), "--executor", "native", "--runs", "1", *native_options(toolchain)])
+    # it diverges (the scan-late TON): its counterexample goes to tmp_path, not the working directory
+    main(["verify", str(path), "--executor", "native", "--runs", "1",
+          "--counterexample", str(tmp_path / "instant.csv"), *native_options(toolchain)])
     assert "warning: timed transition NOW has a 0 ms delay" in capsys.readouterr().err
     assert main(["generate", str(path), "--target", "st", "-o", str(tmp_path / "st")]) == 0
     assert "0 ms delay" not in capsys.readouterr().err  # the embedded runtime's TON is not matiec's

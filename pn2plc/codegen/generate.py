@@ -180,7 +180,7 @@ def build_project(net, options: GenerateOptions) -> tuple[iec.Project, NetPlan, 
         from pn2plc.codegen.oop import OopStyle, runtime_units
 
         style = OopStyle(options.alloc)
-        data_types, pous = runtime_units(plan)
+        data_types, pous = runtime_units(plan, options.alloc)
     program, mapping = build_program(plan, style, header, target.printer())
     data_types = watch_types(plan) + tuple(data_types)  # the Marking and Faults outputs' STRUCTs
     # FB types of the instances that the library ships go into the project too.

@@ -18,6 +18,8 @@ places it changes.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from pn2plc import iec
 from pn2plc.codegen.library import net_runtime
 from pn2plc.codegen.plan import NetPlan
@@ -34,9 +36,17 @@ SINT = iec.Elementary("SINT")
 PHASE_CODE = {"U": 1, "T": 2, "C": 3}
 
 
-def runtime_units(plan: NetPlan) -> tuple[tuple, tuple]:
+# What __NEW allocates (alloc dynamic): CODESYS and TwinCAT want such a type marked
+# {attribute 'enable_dynamic_creation'} (CODESYS help, "Operator: __NEW").
+ALLOCATED_TYPES = ("PN_ARC", "PN_LINK")
+
+
+def runtime_units(plan: NetPlan, alloc: str = "static") -> tuple[tuple, tuple]:
     """Data types (PN_MARKING first) and FBs of the net runtime for this net."""
     types, pous = net_runtime()
+    if alloc == "dynamic":
+        types = [replace(t, attributes=("enable_dynamic_creation",)) if t.name in ALLOCATED_TYPES else t
+                 for t in types]
     marking = iec.AliasType("PN_MARKING", iec.Elementary(plan.marking_type),
                             "marking type chosen from the place bounds")
     return (marking,) + tuple(types), tuple(pous)

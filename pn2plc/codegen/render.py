@@ -91,9 +91,9 @@ def interface_view(i: iec.Interface) -> dict:
 def datatype_view(d) -> dict:
     if isinstance(d, iec.StructType):
         return {"name": d.name, "comment": d.comment, "members": [var_view(v) for v in d.members],
-                "base": None, "base_text": None}
+                "base": None, "base_text": None, "attributes": d.attributes}
     return {"name": d.name, "comment": d.comment, "members": None, "base": d.base,
-            "base_text": iec.type_text(d.base)}
+            "base_text": iec.type_text(d.base), "attributes": ()}
 
 
 def plain_text(what: str, view: dict) -> str:

@@ -202,6 +202,7 @@ class StructType:
     name: str
     members: tuple[Variable, ...]
     comment: str | None = None
+    attributes: tuple[str, ...] = ()  # CODESYS pragmas {attribute '<name>'} on the type
 
 
 @dataclass(frozen=True)

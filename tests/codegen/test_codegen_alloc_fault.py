@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
+from lxml import etree
 
 from pn2plc.codegen import generate
 from pn2plc.model import PetriNet, Place, Transition
@@ -56,3 +59,38 @@ def test_a_full_heap_raises_the_output_and_nothing_fires(tmp_path):
         assert broken.read(name) is True
         assert (broken.read("PN_PLACES[1].MARKING"), broken.read("PN_PLACES[2].MARKING")) == (1, 0)
         assert (broken.read("Marking.idle"), broken.read("Marking.busy")) == (1, 0)
+
+
+NEW_CALL = re.compile(rb"__NEW\(\s*(\w+)\s*\)")
+ATTRIBUTE = b"{attribute 'enable_dynamic_creation'}"
+S3 = "http://www.3s-software.com/plcopenxml/"
+
+
+@pytest.mark.parametrize("target", ["st", "twincat", "codesys"])
+def test_every_type_new_allocates_is_marked_for_dynamic_creation(target):
+    """CODESYS and TwinCAT refuse __NEW of a type without {attribute 'enable_dynamic_creation'} (CODESYS
+    help, "Operator: __NEW"); the static allocation leaves the pragma out, since a type that carries it
+    cannot change its layout in an online change."""
+    project = generate(one_shot_net(), target=target, style="oop", alloc="dynamic")
+    text = b"".join(project.files.values())
+    allocated = set(NEW_CALL.findall(text))
+    assert allocated == {b"PN_ARC", b"PN_LINK"}
+    if target == "codesys":
+        root = etree.fromstring(project.files["cell.xml"])
+        ns = {"p": "http://www.plcopen.org/xml/tc6_0200"}
+        for name in allocated:
+            data = root.xpath(f"//p:dataType[@name='{name.decode()}']/p:addData/p:data", namespaces=ns)
+            names = [d.get("name") for d in data]
+            assert names[0] == S3 + "attributes" and names[-1] == S3 + "objectid"  # as CODESYS exports
+            assert data[0].xpath("p:Attributes/p:Attribute/@Name", namespaces=ns) == ["enable_dynamic_creation"]
+    for name in allocated:
+        declaring = [line for data in project.files.values() for line in data.splitlines()
+                     if line.strip().startswith(b"TYPE " + name + b" ")]
+        assert declaring, name
+        for data in project.files.values():
+            lines = data.splitlines()
+            for i, line in enumerate(lines):
+                if line.strip().startswith(b"TYPE " + name + b" "):
+                    assert lines[i - 1].strip() == ATTRIBUTE, (name, lines[i - 1])
+    static = generate(one_shot_net(), target=target, style="oop", alloc="static")
+    assert b"enable_dynamic_creation" not in b"".join(static.files.values())

@@ -3,6 +3,7 @@
    Enabling arcs: WEIGHT is the Pre weight and GATE, when set, points to the
    switch of a switchable monitor place (the arc restricts only while GATE^ is TRUE).
    Firing arcs: WEIGHT is the marking change Post - Pre of the place (never 0). *)
+{attribute 'enable_dynamic_creation'}
 TYPE PN_ARC :
 STRUCT
     PLACE : POINTER TO PN_PLACE;

@@ -25,23 +25,22 @@ class FlatStyle:
         return f"PN_CAND[{t + 1}]"
 
     def enabled(self, plan: NetPlan, t: int) -> str:
-        terms = []
-        for p, w in plan.net.pre_arcs[t]:
-            test = f"({self.marking(plan, p)} >= {w})"
-            if p in plan.switched:
-                test = f"({test} OR NOT {plan.sources[plan.switch_source[p]].expr})"
-            terms.append(test)
-        return " AND ".join(terms) if terms else "TRUE"
+        return self._arc_tests(plan, t, ">=", "OR NOT", "AND", "TRUE")
 
     def disabled(self, plan: NetPlan, t: int) -> str:
         """The positive opposite of :meth:`enabled`: some input place lacks tokens."""
+        return self._arc_tests(plan, t, "<", "AND", "OR", "FALSE")
+
+    def _arc_tests(self, plan: NetPlan, t: int, compare: str, with_switch: str, join: str, none: str) -> str:
+        """One test per enabling arc joined by ``join``; a switchable monitor's arc is combined with its
+        switch (it restricts only while the switch is TRUE)."""
         terms = []
         for p, w in plan.net.pre_arcs[t]:
-            test = f"({self.marking(plan, p)} < {w})"
+            test = f"({self.marking(plan, p)} {compare} {w})"
             if p in plan.switched:
-                test = f"({test} AND {plan.sources[plan.switch_source[p]].expr})"
+                test = f"({test} {with_switch} {plan.sources[plan.switch_source[p]].expr})"
             terms.append(test)
-        return " OR ".join(terms) if terms else "FALSE"
+        return f" {join} ".join(terms) if terms else none
 
     def mark(self, plan: NetPlan, targets) -> list:
         return mark_statements(plan, targets, lambda t: self.candidate(plan, t))

@@ -26,6 +26,12 @@ def _env(**changes) -> dict:
     return env
 
 
+def _default_sigint() -> None:
+    """A shell starts background jobs with SIGINT ignored, and Python then installs no handler for it:
+    the child gets the default disposition back, as a command typed at a terminal has."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def cli(*args, env=None, timeout=120, cwd=ROOT) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "pn2plc", *map(str, args)], capture_output=True, text=True,
                           cwd=cwd, env=env or _env(), timeout=timeout)
@@ -75,7 +81,8 @@ def test_a_signal_during_simulate_leaves_no_file_behind(tmp_path, mutex, signum,
     folder.mkdir()
     proc = subprocess.Popen([sys.executable, "-m", "pn2plc", "simulate", str(mutex), "--scans", "100000000",
                              "--trace", str(folder / "t.csv")],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT, env=_env())
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=ROOT, env=_env(),
+                            preexec_fn=_default_sigint)
     try:
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline:  # until trace rows have reached the temp file
@@ -124,7 +131,8 @@ def test_a_signal_between_two_renames_of_generate_waits_for_the_last(tmp_path, s
     for name in names:
         (out / name).write_text("old\n")
     done = subprocess.run([sys.executable, "-c", SIGNAL_AT_RENAME, str(int(signum)), "2", "generate", str(SILOS),
-                           "-o", str(out)], capture_output=True, text=True, cwd=ROOT, env=_env(), timeout=120)
+                           "-o", str(out)], capture_output=True, text=True, cwd=ROOT, env=_env(), timeout=120,
+                          preexec_fn=_default_sigint)
     assert done.returncode == code, done.stderr
     # every file is the new one (a mix of old and new files would not be one generation)
     assert sorted(p.name for p in out.iterdir()) == names

@@ -231,9 +231,7 @@ def _prove(result, plant, plant_result, final, budget, unfinished, owners) -> No
     elif not final.complete:
         result.complete = False
         result.reason = f"the search stopped before the end: {final.reason}"
-    elif _partial_remains(result, final, owners, budget):
-        pass
-    else:
+    elif not _partial_remains(result, final, owners, budget):
         result.deadlock_free = True
         result.partial_checked = bool(owners)
         result.supervised_states = final.states
@@ -241,15 +239,23 @@ def _prove(result, plant, plant_result, final, budget, unfinished, owners) -> No
         _permissiveness(result, plant, plant_result, final, _terminal(plant_result, unfinished), owners)
 
 
+def _partial_deadlocks(result, explored, owners, budget):
+    """The partial deadlocks of ``explored``, or None with ``result`` marked incomplete when the
+    memory budget stops the search."""
+    try:
+        return blocked_forever(explored, owners, budget=budget)
+    except BudgetExceeded as stop:
+        result.complete = False
+        result.reason = f"partial deadlocks not searched: {stop}"
+        return None
+
+
 def _partial_remains(result, final, owners, budget) -> bool:
     """Record in ``result`` why the supervised state space ``final`` is not proven for ``owners``."""
     if not owners:
         return False
-    try:
-        partial = blocked_forever(final, owners, budget=budget)
-    except BudgetExceeded as stop:
-        result.complete = False
-        result.reason = f"partial deadlocks not searched: {stop}"
+    partial = _partial_deadlocks(result, final, owners, budget)
+    if partial is None:
         return True
     if not partial:
         return False
@@ -336,11 +342,8 @@ def _siphon_round(result, explored, net, supervised, constraints, siphons, unfin
     # component where some owner is blocked forever
     empties = [[names[i] for i in np.flatnonzero(explored.markings[state] == 0)] for state in dead]
     if not empties and owners and explored.complete:
-        try:
-            partial = blocked_forever(explored, owners, budget=budget)
-        except BudgetExceeded as stop:
-            result.complete = False
-            result.reason = f"partial deadlocks not searched: {stop}"
+        partial = _partial_deadlocks(result, explored, owners, budget)
+        if partial is None:
             return True
         for found in partial:
             ever = explored.markings[list(found.members)].any(axis=0)

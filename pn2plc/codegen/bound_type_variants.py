@@ -16,7 +16,7 @@ refines until it is stable and names the groups afterwards.
 
 from __future__ import annotations
 
-from pn2plc.codegen.names import Namer, is_valid_identifier, sanitize
+from pn2plc.codegen.names import Namer
 
 
 def split_by_bound_type(instances: list, namer: Namer, limit: int | None, taken=()) -> dict:
@@ -72,16 +72,7 @@ def variant_name(fb_type: str, bound_types: list, namer: Namer, limit: int | Non
     """``FILLING`` bound to ``SILO_WITH_MIXER_AND_HEATER`` -> ``FILLING_SILO_WITH_MIXER_AND_HEATER``:
     a valid IEC identifier, unique in ``namer``'s scope and against ``taken``, cut to ``limit``
     characters (a numbered suffix when the cut or the name is taken), and reserved in ``namer``."""
-    base = sanitize("_".join([fb_type, *dict.fromkeys(bound_types)]), "FB")
-    taken = {name.upper() for name in taken}
-    counter = 1
-    while True:
-        suffix = "" if counter == 1 else f"_{counter}"
-        stem = base if limit is None else base[:max(1, limit - len(suffix))].rstrip("_")
-        candidate = stem + suffix
-        if is_valid_identifier(candidate) and not namer.taken(candidate) and candidate.upper() not in taken:
-            return namer.reserve(candidate)
-        counter += 1
+    return namer.unique("_".join([fb_type, *dict.fromkeys(bound_types)]), "FB", limit=limit, avoid=taken)
 
 
 def _pins_by_type(instances: list) -> dict:

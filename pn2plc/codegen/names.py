@@ -98,12 +98,18 @@ class Namer:
     def taken(self, name: str) -> bool:
         return name.upper() in self._used
 
-    def unique(self, name: str, fallback: str = "N", prefix: str = "") -> str:
+    def unique(self, name: str, fallback: str = "N", prefix: str = "", limit: int | None = None,
+               avoid=()) -> str:
+        """``name`` sanitised, with ``_2``, ``_3`` ... while it is taken (or in ``avoid``); at most
+        ``limit`` characters when given, the stem cut to leave room for the suffix."""
         base = sanitize(f"{prefix}{name}" if prefix else name, fallback)
-        candidate = base
+        avoid = {other.upper() for other in avoid}
+        candidate = base if limit is None else base[:limit].rstrip("_") or base[:1]
         counter = 2
-        while candidate.upper() in self._used:
-            candidate = f"{base}_{counter}"
+        while candidate.upper() in self._used or candidate.upper() in avoid \
+                or (limit is not None and not is_valid_identifier(candidate)):
+            suffix = f"_{counter}"
+            candidate = (base if limit is None else base[:max(1, limit - len(suffix))].rstrip("_")) + suffix
             counter += 1
         self._used.add(candidate.upper())
         return candidate

@@ -27,10 +27,11 @@ and the user provides both blocks. The service FB types are external: the progra
 
 from __future__ import annotations
 
-from pn2plc.codegen.targets.base import Target, register
 from functools import lru_cache
 
 from pn2plc.codegen.printer import StPrinter
+from pn2plc.codegen.statements import Assign, Call, Case, For, If
+from pn2plc.codegen.targets.base import Target, register
 from pn2plc.errors import Pn2plcError
 
 # TIA Portal's instruction types for the IEC standard FBs (multi-instances of them).
@@ -100,31 +101,21 @@ class SclPrinter(StPrinter):
     """SCL statements: every local ``#``-prefixed, in targets, values, conditions, calls and loops."""
 
     def assign(self, node):
-        from pn2plc.codegen.statements import Assign
-
         return super().assign(Assign(local_references(node.target), local_references(node.value), node.comment))
 
     def if_(self, node):
-        from pn2plc.codegen.statements import If
-
         branches = tuple((local_references(c), body) for c, body in node.branches)
         return super().if_(If(branches, node.orelse))
 
     def for_(self, node):
-        from pn2plc.codegen.statements import For
-
         return super().for_(For(local_references(node.var), local_references(str(node.start)),
                                 local_references(str(node.stop)), node.body))
 
     def call(self, node):
-        from pn2plc.codegen.statements import Call
-
         return super().call(Call(local_references(node.callee),
                                  tuple((pin, local_references(str(value))) for pin, value in node.args)))
 
     def case(self, node):
-        from pn2plc.codegen.statements import Case
-
         return super().case(Case(local_references(node.selector), node.cases))
 
 

@@ -107,13 +107,15 @@ def test_no_junit_file_means_no_test_run(tmp_path, capsys):
     assert "ran no pytest" in capsys.readouterr().err
 
 
-def test_the_junit_count_is_pytests_own(tmp_path):
-    (tmp_path / "test_one.py").write_text("import pytest\n\ndef test_a():\n    pass\n\n"
-                                          "@pytest.mark.skip(reason='x')\ndef test_b():\n    pass\n")
+@pytest.mark.parametrize("workers", [[], ["--numprocesses=2", "--dist=loadfile"]])  # the suite runs on two
+def test_the_junit_count_is_pytests_own(tmp_path, workers):
+    for name in ("one", "two"):  # with two workers, one module each: the controller writes the one file
+        (tmp_path / f"test_{name}.py").write_text("import pytest\n\ndef test_a():\n    pass\n\n"
+                                                  "@pytest.mark.skip(reason='x')\ndef test_b():\n    pass\n")
     (tmp_path / "pytest.ini").write_text("[pytest]\n")
     junit = tmp_path / "out.xml"
     done = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", f"--junitxml={junit}",
-                           str(tmp_path / "test_one.py")], cwd=tmp_path, capture_output=True, text=True,
+                           *workers, str(tmp_path)], cwd=tmp_path, capture_output=True, text=True,
                           env={k: v for k, v in os.environ.items() if k != "PYTEST_ADDOPTS"})
     assert done.returncode == 0, done.stdout
-    assert quickstart.tests_run(str(junit)) == 1
+    assert quickstart.tests_run(str(junit)) == 2

@@ -52,7 +52,7 @@ def _download(target: Path) -> None:
         if hashlib.sha256(data).hexdigest() != SHA256:
             raise SchemaUnavailable(f"{MEMBER} has an unexpected sha256")
         target.parent.mkdir(parents=True, exist_ok=True)
-        partial = target.with_suffix(".part")
+        partial = target.with_name(f"{target.name}.{os.getpid()}.part")  # xdist workers may download at once
         partial.write_bytes(data)
         os.replace(partial, target)
 

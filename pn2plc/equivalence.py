@@ -26,8 +26,9 @@ from pathlib import Path
 from typing import Mapping, Sequence
 
 from pn2plc.errors import Pn2plcError
-from pn2plc.semantics import DEFAULT_RETAIN, ReferenceEngine, ScanRecord, nservices_input
-from pn2plc.trace import DT, RESTART, default_value, scan_row
+from pn2plc.model.handshakes import running_input
+from pn2plc.semantics import DEFAULT_RETAIN, ReferenceEngine, ScanRecord, nservices_input, running_inputs
+from pn2plc.trace import DT, RESTART, TraceColumns, default_value, scan_row
 
 
 
@@ -53,10 +54,11 @@ class Options:
 
 
 def running_instances(net) -> list[str]:
-    """The FB instances whose NSERVICES the program reads (RESET waits for them), as named in the net."""
+    """The FB instances whose NSERVICES or busy output the program reads (RESET waits for them), as
+    named in the net."""
     from pn2plc.codegen.plan import plan_net
 
-    return [i.original for i in plan_net(net).instances if i.reports_services]
+    return [i.original for i in plan_net(net).instances if i.running]
 
 
 class EmittedEngine:
@@ -109,7 +111,7 @@ class EmittedEngine:
                         for original, name in (*paths.inputs.items(), *paths.controls.items())]
         self._fb_signals, self._computed = paths.fb_signals, paths.computed
         self._running = paths.running
-        self._unread_running = [nservices_input(i) for i in net.instances if nservices_input(i) not in paths.running]
+        self._unread_running = [name for name in running_inputs(net) if name not in paths.running]
         self._read = self.runtime.reader(paths.outputs)
         self.scan_index = 0
         self.time_ms = 0
@@ -118,8 +120,9 @@ class EmittedEngine:
         rt = self.runtime
         for original, path in self._fb_signals.items():
             rt.write(path, bool(inputs.get(original, False)))
-        for original, path in self._running.items():  # the stand-in's (or the FB's) NSERVICES, as 1 or 0
-            rt.write(path, int(bool(inputs.get(original, False))))
+        for original, path in self._running.items():  # the stand-in's (or the FB's) NSERVICES as 1 or 0, or busy
+            value = bool(inputs.get(original, False))
+            rt.write(path, value if original in self.paths.busy else int(value))
         for name in self._unread_running:
             if inputs.get(name):
                 raise Pn2plcError(f"input {name}: the program does not read that instance's NSERVICES "
@@ -172,7 +175,8 @@ class ProgramPaths:
     outputs: list  # markings, requests, FAULT flags, latched faults, the fault count, FAULT_ACTIVE, RESET_REFUSED
     split: tuple  # where the markings, requests, faults and latched faults of ``outputs`` end
     controls: dict = field(default_factory=dict)  # ENABLE, RESET, ACK -> the program's VAR_INPUT
-    running: dict = field(default_factory=dict)  # "<instance>.NSERVICES" -> the instance's NSERVICES
+    running: dict = field(default_factory=dict)  # "<instance>.NSERVICES" or its busy output -> its path
+    busy: frozenset = frozenset()  # those of ``running`` that are BOOL busy outputs (NSERVICES: an INT)
 
     def within(self, instance: str) -> "ProgramPaths":
         """The same paths reached through ``instance`` (a global instance of the program's FB)."""
@@ -184,7 +188,7 @@ class ProgramPaths:
                             {k: inside(v) for k, v in self.computed.items()},
                             [inside(v) for v in self.outputs], self.split,
                             {k: inside(v) for k, v in self.controls.items()},
-                            {k: inside(v) for k, v in self.running.items()})
+                            {k: inside(v) for k, v in self.running.items()}, self.busy)
 
     @property
     def width(self) -> int:
@@ -196,10 +200,12 @@ class ProgramPaths:
         return ScanRecord(scan=scan, time_ms=time_ms, marking=tuple(int(v) for v in values[:a]),
                           requests=tuple(bool(v) for v in values[a:b]), faults=tuple(bool(v) for v in values[b:c]),
                           fired=(), fault_count=int(values[d]), latched=tuple(bool(v) for v in values[c:d]),
-                          fault_active=bool(values[d + 1]), reset_refused=bool(values[d + 2]))
+                          fault_active=bool(values[d + 1]), reset_refused=bool(values[d + 2]),
+                          pins=tuple(bool(v) for v in values[d + 3:]))
 
 
-CONTRACT_KEYS = ("controls", "latched", "fault_active", "reset_refused")  # mapping.json of a program with them
+# mapping.json of a program with the control inputs, latched faults and separated request pins
+CONTRACT_KEYS = ("controls", "latched", "fault_active", "reset_refused", "pins")
 
 
 def program_paths(net, mapping: dict, artefact=None) -> ProgramPaths:
@@ -210,7 +216,8 @@ def program_paths(net, mapping: dict, artefact=None) -> ProgramPaths:
     missing = [key for key in CONTRACT_KEYS if key not in mapping]
     if missing:
         raise Pn2plcError(f"mapping.json has no {', '.join(missing)}: the artefact was generated by an older "
-                          f"pn2plc, whose program has no latched faults, RESET or ACK (generate it again)",
+                          f"pn2plc, whose program keeps an older contract (no latched faults, RESET or ACK, or "
+                          f"request pins that are not separated): generate it again",
                           file=str(Path(artefact) / "mapping.json") if artefact else None)
 
     transitions = mapping["transitions"]
@@ -232,11 +239,15 @@ def program_paths(net, mapping: dict, artefact=None) -> ProgramPaths:
     faults = [transitions[t.name]["fault"] for t in net.transitions if t.kind == "uncontrollable"]
     latched = [mapping["latched"][t.name] for t in net.transitions if t.kind == "uncontrollable"]
     split = tuple(itertools.accumulate(len(part) for part in (places, requests, faults, latched)))
+    pins = [mapping["pins"][name]["last"] for name in TraceColumns.for_net(net).pins]
     outputs = places + requests + faults + latched + [mapping["fault_count"], mapping["fault_active"],
-                                                      mapping["reset_refused"]]
+                                                      mapping["reset_refused"]] + pins
     running = {nservices_input(name): entry["nservices"] for name, entry in mapping["instances"].items()
                if entry.get("nservices")}
-    return ProgramPaths(inputs, fb_signals, computed, outputs, split, dict(mapping["controls"]), running)
+    busy = {running_input(name, net.instances.get(name)): entry["busy"]
+            for name, entry in mapping["instances"].items() if entry.get("busy")}
+    return ProgramPaths(inputs, fb_signals, computed, outputs, split, dict(mapping["controls"]),
+                        {**running, **busy}, frozenset(busy))
 
 
 def _check_mapping_fits(net, mapping: dict, artefact) -> None:
@@ -311,7 +322,7 @@ DELAY_FACTOR = 4  # a random trace lasts several times the longest delay: room t
 def _state(record: ScanRecord) -> dict:
     return {"marking": list(record.marking), "requests": list(record.requests), "faults": list(record.faults),
             "latched": list(record.latched), "fault_count": record.fault_count,
-            "fault_active": record.fault_active, "reset_refused": record.reset_refused}
+            "fault_active": record.fault_active, "reset_refused": record.reset_refused, "pins": list(record.pins)}
 
 
 @dataclass
@@ -396,7 +407,7 @@ class VerifyResult:
 def _same(a: ScanRecord, b: ScanRecord) -> bool:
     return (a.marking == b.marking and a.requests == b.requests and a.faults == b.faults
             and a.fault_count == b.fault_count and a.latched == b.latched and a.fault_active == b.fault_active
-            and a.reset_refused == b.reset_refused)
+            and a.reset_refused == b.reset_refused and a.pins == b.pins)
 
 
 def _delays(net) -> list[tuple[str, int]]:
@@ -513,11 +524,11 @@ def _plausible(row: dict, reference: ReferenceEngine, listeners: dict, rng: rand
 
 
 def _running_inputs(engine, net) -> list[str]:
-    """The ``<instance>.NSERVICES`` inputs the engine's program reads."""
+    """The ``<instance>.NSERVICES`` (or busy) inputs the engine's program reads."""
     paths = getattr(engine, "paths", None)
     if paths is not None:
         return list(paths.running)
-    return [nservices_input(name) for name in running_instances(net)]
+    return [running_input(name, net.instances[name]) for name in running_instances(net)]
 
 
 def verify_random(net, options: Options = Options(), runs: int = 20, scans: int | None = None, seed: int = 0,
@@ -597,10 +608,10 @@ def verify_random(net, options: Options = Options(), runs: int = 20, scans: int 
 def _reference_key(engine: ReferenceEngine) -> tuple:
     """The state without the clock, the fault counter and which faults are latched (only whether
     one is: FAULT_ACTIVE): timers as time elapsed (capped)."""
-    marking, memory, starts, _scan, now, _count, latched, first = engine.state()
+    marking, memory, starts, _scan, now, _count, latched, first, pins, held = engine.state()
     delays = [engine.net.transitions[t].delay_ms for t in engine._timers]
     timers = tuple(None if s is None else min(now - s, d) for s, d in zip(starts, delays))
-    return marking, memory, timers, bool(latched), first
+    return marking, memory, timers, bool(latched), first, pins, held
 
 
 def held_inputs(net) -> list[str]:

@@ -14,6 +14,7 @@ from typing import Iterable, Mapping, Sequence
 
 from pn2plc.errors import Pn2plcError
 from pn2plc.model import CONTROLLABLE, LEVEL, MONITOR, TIMED, UNCONTROLLABLE, PetriNet
+from pn2plc.model.handshakes import EXECUTE, request_pins, running_input
 
 DEFAULT_DT_MS = 10
 CONTROL_INPUTS = ("ENABLE", "RESET", "ACK")  # the program's own inputs (SEMANTICS.md, "Control inputs")
@@ -25,6 +26,11 @@ RESTARTS = ("warm", "cold")
 def nservices_input(instance: str) -> str:
     """The input that says a service of FB ``instance`` is running (its NSERVICES > 0)."""
     return f"{instance}.NSERVICES"
+
+
+def running_inputs(net: PetriNet) -> list[str]:
+    """The input of each FB instance that says a command runs: its busy output or its NSERVICES."""
+    return [running_input(name, spec) for name, spec in (net.instances or {}).items()]
 
 
 @dataclass(frozen=True)
@@ -41,6 +47,7 @@ class ScanRecord:
     latched: tuple[bool, ...] = ()  # FAULT_LATCHED, like ``faults``
     fault_active: bool = False
     reset_refused: bool = False
+    pins: tuple[bool, ...] = ()  # the value of each execute request pin at this scan's FB call
 
 
 class _OnDelayTimer:
@@ -90,7 +97,20 @@ class ReferenceEngine:
             if decl[t].edge != LEVEL:
                 self._listeners.setdefault(decl[t].input_signal, []).append(t)
         self._last_listener = {signal: ts[-1] for signal, ts in self._listeners.items()}
-        self._running_inputs = [nservices_input(name) for name in net.instances]
+        self._running_inputs = running_inputs(net)
+        # request pins (SEMANTICS.md, "Request handshakes"): a pin TRUE at the FB's last call
+        # holds its transitions back; an execute pin stays TRUE until its done or error rises
+        self.pins = request_pins(net)
+        self._pins_of: dict[int, list[int]] = {}
+        self._released_by: dict[str, list[int]] = {}
+        for k, pin in enumerate(self.pins):
+            for t in pin.drivers:
+                self._pins_of.setdefault(t, []).append(k)
+            for signal in pin.releases:
+                self._released_by.setdefault(signal, []).append(k)
+        self._execute = [k for k, pin in enumerate(self.pins) if pin.handshake == EXECUTE]
+        self._pin_last = [False] * len(self.pins)  # the pin's value at the FB's last call
+        self._held = [False] * len(self.pins)  # execute: a command waits for its done or error
         self._request_columns = [i for i, t in enumerate(decl) if t.kind == CONTROLLABLE]
         self._fault_columns = [i for i, t in enumerate(decl) if t.kind == UNCONTROLLABLE]
         # edge memories: of every rising signal, and of ACK and RESET
@@ -106,6 +126,7 @@ class ReferenceEngine:
         self.marking = [int(v) for v in self.net.m0]
         self.latched: set[int] = set()
         self.fault_count = 0
+        self._held = [False] * len(self.pins)
         self._reset_timers()
 
     def _reset_timers(self) -> None:
@@ -117,12 +138,14 @@ class ReferenceEngine:
         """Everything the next scan depends on, as an immutable value."""
         return (tuple(self.marking), tuple(self._memory.values()),
                 tuple(t.start for t in self._timers.values()), self.scan_index, self.time_ms,
-                self.fault_count, tuple(sorted(self.latched)), self._first_scan)
+                self.fault_count, tuple(sorted(self.latched)), self._first_scan, tuple(self._pin_last),
+                tuple(self._held))
 
     def set_state(self, state: tuple) -> None:
         (marking, memory, starts, self.scan_index, self.time_ms, self.fault_count, latched,
-         self._first_scan) = state
+         self._first_scan, pin_last, held) = state
         self.marking = list(marking)
+        self._pin_last, self._held = list(pin_last), list(held)
         self._memory = dict(zip(self._memory, memory))
         self.latched = set(latched)
         for timer, start in zip(self._timers.values(), starts):
@@ -135,6 +158,7 @@ class ReferenceEngine:
             raise Pn2plcError(f"a restart is 'warm' or 'cold', not {kind!r}")
         if kind == "cold" or self.retain == "none":
             self._cold_init()
+            self._pin_last = [False] * len(self.pins)  # the FB instances start afresh too
         elif self.retain == "markings":
             self.latched = set()
             self.fault_count = 0
@@ -172,6 +196,7 @@ class ReferenceEngine:
         self._uncontrollable_phase(edges, levels, fired, faults)
         self._timed_phase(now, fired)
         requests = self._controllable_phase(inputs, fired)
+        self._call_phase(requests)
         record = ScanRecord(
             scan=self.scan_index,
             time_ms=now,
@@ -183,6 +208,7 @@ class ReferenceEngine:
             latched=tuple(t in self.latched for t in self._fault_columns),
             fault_active=bool(self.latched),
             reset_refused=reset_refused,
+            pins=tuple(self._pin_last[k] for k in self._execute),
         )
         self.scan_index += 1
         self.time_ms = now
@@ -207,7 +233,7 @@ class ReferenceEngine:
             self._first_scan = False
         refused = False
         if self._rising("RESET", inputs):
-            running = any(inputs.get(name, False) for name in self._running_inputs)
+            running = any(inputs.get(name, False) for name in self._running_inputs) or any(self._held)
             if running and not self.reset_while_running:
                 refused = True
             else:
@@ -220,6 +246,9 @@ class ReferenceEngine:
     def _events(self, inputs: Mapping[str, bool]) -> tuple[set[str], set[int]]:
         """Phase 1: the rising signals with an edge, and the level transitions whose signal is TRUE."""
         edges = {signal for signal in self._listeners if self._rising(signal, inputs)}
+        for signal in edges:  # the command's done or error: its execute pin falls at this scan's call
+            for k in self._released_by.get(signal, ()):
+                self._held[k] = False
         levels = {t for t in self._uncontrollable if self.net.transitions[t].edge == LEVEL
                   and inputs.get(self.net.transitions[t].input_signal, False)}
         return edges, levels
@@ -259,16 +288,29 @@ class ReferenceEngine:
         """Phase 4: nothing while ENABLE is FALSE or a latched fault holds; else one pass in
         priority order against the current marking."""
         requests: set[int] = set()
+        taken: set[int] = set()  # request pins a firing of this scan drives
         if not inputs.get("ENABLE", True) or (self.hold_on_fault and self.latched):
             return requests
         for t in self._controllable:
             guard = self.net.transitions[t].guard
             if guard is not None and not inputs.get(guard, False):
                 continue
+            pins = self._pins_of.get(t, ())
+            if any(self._pin_last[k] or k in taken for k in pins):
+                continue  # TRUE at the FB's last call, or requested in this scan: the request waits
             if self.enabled(t):
                 self._fire(t, fired)
                 requests.add(t)
+                taken.update(pins)
+                for k in pins:
+                    self._held[k] = self.pins[k].handshake == EXECUTE
         return requests
+
+    def _call_phase(self, requests: set[int]) -> None:
+        """Phase 5: the value each request pin has at this scan's FB call."""
+        for k, pin in enumerate(self.pins):
+            self._pin_last[k] = self._held[k] if pin.handshake == EXECUTE else \
+                any(t in requests for t in pin.drivers)
 
 
 def _check_dt(dt_ms) -> None:

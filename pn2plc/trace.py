@@ -9,7 +9,8 @@ in ms); they reach the engines through :func:`scan_row`.
 The separator is ``,`` or, throughout the file, ``;`` (a spreadsheet's CSV in
 locales with a decimal comma).
 Trace CSV: ``scan,M.<place>...,REQ.<controllable>...,FAULT.<uncontrollable>...``,
-LF line ends, plain integers. Both engines write traces through this module, so
+then ``PIN.<instance>.<pin>...`` for the execute request pins (their value at the
+scan's FB call; SEMANTICS.md, "Request handshakes"), LF line ends, plain integers. Both engines write traces through this module, so
 "equivalent" can mean "byte-identical".
 """
 
@@ -34,9 +35,10 @@ def control_columns(net, running: Iterable[str] = ()) -> list[str]:
     """The columns an input file may have besides the net's signals: the program's control
     inputs and ``<instance>.NSERVICES`` of the FB instances in ``running`` (those that report
     running services)."""
-    from pn2plc.semantics import CONTROL_INPUTS, nservices_input
+    from pn2plc.model.handshakes import running_input
+    from pn2plc.semantics import CONTROL_INPUTS
 
-    return [*CONTROL_INPUTS, *(nservices_input(name) for name in running)]
+    return [*CONTROL_INPUTS, *(running_input(name, net.instances.get(name)) for name in running)]
 
 
 def default_value(name: str) -> bool:
@@ -57,18 +59,22 @@ class TraceColumns:
     places: tuple[str, ...]
     requests: tuple[str, ...]
     faults: tuple[str, ...]
+    pins: tuple[str, ...] = ()  # execute request pins, ``instance.pin``
 
     @classmethod
     def for_net(cls, net) -> "TraceColumns":
+        from pn2plc.model.handshakes import EXECUTE, request_pins
+
         return cls(
             places=tuple(p.name for p in net.places),
             requests=tuple(t.name for t in net.transitions if t.kind == CONTROLLABLE),
             faults=tuple(t.name for t in net.transitions if t.kind == UNCONTROLLABLE),
+            pins=tuple(pin.name for pin in request_pins(net) if pin.handshake == EXECUTE),
         )
 
     def header(self) -> list[str]:
         return (["scan"] + [f"M.{p}" for p in self.places] + [f"REQ.{t}" for t in self.requests]
-                + [f"FAULT.{t}" for t in self.faults])
+                + [f"FAULT.{t}" for t in self.faults] + [f"PIN.{p}" for p in self.pins])
 
 
 class TraceWriter:
@@ -77,11 +83,12 @@ class TraceWriter:
     def __init__(self, stream, columns: TraceColumns):
         self._writer = csv.writer(stream, lineterminator="\n")
         self._writer.writerow(columns.header())
-        self._width = 1 + len(columns.places) + len(columns.requests) + len(columns.faults)
+        self._width = 1 + len(columns.places) + len(columns.requests) + len(columns.faults) + len(columns.pins)
 
-    def row(self, scan: int, marking: Sequence[int], requests: Sequence[bool], faults: Sequence[bool]) -> None:
+    def row(self, scan: int, marking: Sequence[int], requests: Sequence[bool], faults: Sequence[bool],
+            pins: Sequence[bool] = ()) -> None:
         values = [scan, *(int(m) for m in marking), *(int(bool(r)) for r in requests),
-                  *(int(bool(f)) for f in faults)]
+                  *(int(bool(f)) for f in faults), *(int(bool(p)) for p in pins)]
         if len(values) != self._width:
             raise ValueError("trace row does not match the header")
         self._writer.writerow(values)

@@ -75,17 +75,44 @@ def nets(draw, max_places: int = 6, max_transitions: int = 7, monitors: bool = T
     # one transition is enabled at m0 (with no token where it needs one, a net does nothing)
     starter = transitions[draw(st.integers(0, n_transitions - 1))]
     places = [replace(p, marking=max(p.marking, starter.pre.get(p.name, 0))) for p in places]
+    transitions, handshakes = _execute_handshake(draw, transitions, fbs)
     specs = {}
     if fbs:
         specs["TANK1"] = {"type": "TANK"}
         for name in fbs:
-            spec = {"type": draw(st.sampled_from(["VALVE", "PUMP"])), "call": draw(st.sampled_from(["event", "always"]))}
+            spec = {"type": draw(st.sampled_from(["VALVE", "PUMP"])), "call": draw(st.sampled_from(["event", "always"])),
+                    **handshakes.get(name, {})}
             if draw(st.booleans()):
                 spec["tank"] = "TANK1"  # a pointer binding
             if draw(st.booleans()):
                 spec["SPEED"] = draw(st.integers(-5, 1500))
             specs[name] = spec
     return PetriNet("random", places, transitions, instances=specs)
+
+
+def _execute_handshake(draw, transitions: list, fbs: list) -> tuple[list, dict]:
+    """Half the time one instance takes its commands under ``handshake: execute``: every request to
+    it drives its one EXECUTE pin, a rising output the net listens to is its done (another, or none,
+    its error), and it may have a BUSY output."""
+    if not fbs or not draw(st.booleans()):
+        return transitions, {}
+    name = draw(st.sampled_from(fbs))
+    heard = sorted({t.event.split(".")[1] for t in transitions if t.kind == "uncontrollable" and t.edge == "rising"
+                    and t.event and t.event.split(".")[0] == name})
+    if not heard:
+        return transitions, {}
+    done = draw(st.sampled_from(heard))
+    others = [h for h in heard if h != done]
+    error = draw(st.sampled_from(others)) if others and draw(st.booleans()) else "none"
+
+    def to_execute(t):
+        if t.kind != "controllable" or not t.requests:
+            return t
+        pins = list(dict.fromkeys(f"{name}.EXECUTE" if r.split(".")[0] == name else r for r in t.requests))
+        return replace(t, request=pins[0] if len(pins) == 1 else pins)
+
+    spec = {"handshake": "execute", "done": done, "error": error, "busy": draw(st.sampled_from(["none", "BUSY"]))}
+    return [to_execute(t) for t in transitions], {name: spec}
 
 
 @st.composite

@@ -2,7 +2,7 @@
 document is replayed through the engine (the document gives each its net), and a
 second implementation of the contract, written here from the document alone,
 agrees with the engine on random nets and inputs that include restarts, RESET,
-ACK, ENABLE, running services and per-scan cycle times."""
+ACK, ENABLE, running services, request handshakes and per-scan cycle times."""
 
 from __future__ import annotations
 
@@ -18,8 +18,8 @@ from hypothesis import strategies as st
 
 from pn2plc.io.yaml_net import parse_net_yaml
 from pn2plc.model import MONITOR
-from pn2plc.semantics import CONTROL_INPUTS, ReferenceEngine, nservices_input
-from pn2plc.trace import control_columns, parse_inputs, scan_row
+from pn2plc.semantics import CONTROL_INPUTS, ReferenceEngine, running_inputs
+from pn2plc.trace import TraceColumns, control_columns, parse_inputs, scan_row
 from strategies import nets
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "SEMANTICS.md"
@@ -66,6 +66,8 @@ def column_value(net, record, column: str) -> int:
         return int(scalars[column])
     if kind == "M":
         return record.marking[net.place_names.index(name)]
+    if kind == "PIN":
+        return int(record.pins[TraceColumns.for_net(net).pins.index(name)])
     requests = [t.name for t in net.transitions if t.kind == "controllable"]
     uncontrollable = [t.name for t in net.transitions if t.kind == "uncontrollable"]
     vectors = {"REQ": (record.requests, requests), "FAULT": (record.faults, uncontrollable),
@@ -77,7 +79,7 @@ def column_value(net, record, column: str) -> int:
 def test_the_document_has_an_example_for_every_rule():
     shown = " ".join(inputs.splitlines()[0] + "," + expected.splitlines()[0] for _n, inputs, expected in EXAMPLES)
     for column in ("restart", "dt", "ENABLE", "RESET", "ACK", ".NSERVICES", "LATCHED.", "FAULT_ACTIVE",
-                   "FAULT_COUNT", "RESET_REFUSED"):
+                   "FAULT_COUNT", "RESET_REFUSED", "PIN.", ".Busy"):
         assert column in shown, f"no example shows {column}"
     assert len(EXAMPLES) >= 6
 
@@ -117,14 +119,53 @@ class Contract:
                        key=lambda i: (i if net.transitions[i].priority is None else net.transitions[i].priority, i))
         self.order = [net.transitions[i] for i in order]
         self.monitor_switch = {p.name: p.switch for p in net.places if p.kind == MONITOR and p.switch}
+        self._request_pins()
         self.clock = None
+        self.last = {pin: False for pin in self.handshake}
         self.start("cold")
+
+    STANDARD = {"TON", "TOF", "TP", "CTU", "CTD", "CTUD", "R_TRIG", "F_TRIG", "SR", "RS"}
+
+    def _request_pins(self):
+        """Request handshakes: every FB input a request drives, but a standard FB's, by (instance,
+        PIN); under execute the signals (the instance's done and error outputs) that end a command."""
+        self.handshake, self.ends, self.pins_of = {}, {}, {}
+        for t in self.net.transitions:
+            for text in t.requests if t.kind == "controllable" else ():
+                inst, pin = text.split(".")
+                spec = self.net.instances.get(inst)
+                if spec is None or spec["type"].upper() in self.STANDARD:
+                    continue
+                key = (inst, pin.upper())
+                self.pins_of.setdefault(t.name, []).append(key)
+                mode = spec.get("handshake", "pulse")
+                self.handshake.setdefault(key, mode)
+                if mode == "execute":
+                    outputs = {spec.get("done", "Done").upper()}
+                    if spec.get("error", "Error") != "none":
+                        outputs.add(spec.get("error", "Error").upper())
+                    self.ends[key] = {u.input_signal for u in self.net.transitions if u.kind == "uncontrollable"
+                                      and u.input_signal.split(".")[0] == inst
+                                      and u.input_signal.split(".")[-1].upper() in outputs}
+        self.drivers = {key: [t for t, keys in self.pins_of.items() if key in keys] for key in self.handshake}
+
+    def running(self, value):
+        """A command or service runs: a busy output (or else NSERVICES) says so, or an execute waits."""
+        for name, spec in self.net.instances.items():
+            default = "Busy" if spec.get("handshake") == "execute" else "none"
+            busy = spec.get("busy", default)
+            if value.get(f"{name}.NSERVICES" if busy == "none" else f"{name}.{busy}", False):
+                return True
+        return any(self.waiting.values())
 
     def start(self, kind):
         if kind == "cold" or self.retain == "none":
             self.m = {p.name: p.marking for p in self.net.places}
         if kind == "cold" or self.retain != "all":
             self.latched, self.count = set(), 0
+        if kind == "cold" or self.retain == "none":  # the FBs start afresh: they saw nothing yet
+            self.last = {pin: False for pin in self.handshake}
+            self.waiting = {pin: False for pin in self.handshake}
         self.first, self.timer_start = True, {}
 
     def enabled(self, t, row):
@@ -154,15 +195,19 @@ class Contract:
 
         refused = False
         if edge("RESET"):
-            if not self.rwr and any(value.get(f"{i}.NSERVICES", False) for i in self.net.instances):
+            if not self.rwr and self.running(value):
                 refused = True
             else:
                 self.m = {p.name: p.marking for p in self.net.places}
                 self.latched, self.count, self.timer_start = set(), 0, {}
+                self.waiting = {pin: False for pin in self.handshake}
                 self.before = {s: value.get(s, False) for s in self.before}
         if edge("ACK"):
             self.latched = set()
         edges = {s for s in rising_signals if edge(s)}
+        for pin, ends in self.ends.items():
+            if ends & edges:
+                self.waiting[pin] = False
         fired, faults = [], set()
         for t in self.order:
             if t.kind != "uncontrollable":
@@ -193,13 +238,22 @@ class Contract:
             if self.clock - begun >= t.delay_ms:
                 self.fire(t, fired)
                 del self.timer_start[t.name]
-        requests = set()
+        requests, asked = set(), set()
         if value.get("ENABLE", True) and not (self.net.on_fault == "hold" and self.latched):
             for t in self.order:
+                pins = self.pins_of.get(t.name, [])
+                if any(self.last[pin] or pin in asked for pin in pins):
+                    continue
                 if t.kind == "controllable" and (t.guard is None or value.get(t.guard, False)) \
                         and self.enabled(t, value):
                     self.fire(t, fired)
                     requests.add(t.name)
+                    asked.update(pins)
+                    for pin in pins:
+                        self.waiting[pin] = self.handshake[pin] == "execute"
+        for pin, mode in self.handshake.items():
+            self.last[pin] = self.waiting[pin] if mode == "execute" else \
+                any(t in requests for t in self.drivers[pin])
         return {
             "time": self.clock,
             "marking": tuple(self.m[p.name] for p in self.net.places),
@@ -207,7 +261,7 @@ class Contract:
             "faults": tuple(t.name in faults for t in self.net.transitions if t.kind == "uncontrollable"),
             "latched": tuple(t.name in self.latched for t in self.net.transitions if t.kind == "uncontrollable"),
             "fault_active": bool(self.latched), "fault_count": self.count, "reset_refused": refused,
-            "fired": fired,
+            "fired": fired, "pins": tuple(self.last[pin] for pin, mode in self.handshake.items() if mode == "execute"),
         }
 
 
@@ -215,7 +269,7 @@ class Contract:
 def runs(draw):
     net = draw(nets(instances=True, max_places=5, max_transitions=6))
     net = replace(net, on_fault=draw(st.sampled_from(["hold", "continue"])))
-    running = [nservices_input(name) for name in net.instances]
+    running = running_inputs(net)
     rows = []
     for _ in range(draw(st.integers(5, 50))):
         row = {name: draw(st.booleans()) for name in net.input_names}
@@ -249,9 +303,9 @@ def test_the_engine_agrees_with_the_contract_written_again(case):
         got = scan_row(engine, row)
         assert [net.transitions[t].name for t in got.fired] == want["fired"], f"scan {k}"
         assert (got.time_ms, got.marking, got.requests, got.faults, got.latched, got.fault_active,
-                got.fault_count, got.reset_refused) == (
+                got.fault_count, got.reset_refused, got.pins) == (
             want["time"], want["marking"], want["requests"], want["faults"], want["latched"],
-            want["fault_active"], want["fault_count"], want["reset_refused"]), f"scan {k}"
+            want["fault_active"], want["fault_count"], want["reset_refused"], want["pins"]), f"scan {k}"
 
 
 @settings(max_examples=60)

@@ -103,7 +103,7 @@ def run(args) -> int:
         writer = TraceWriter(stream, columns)
         for row in rows:
             record = scan_row(engine, row)
-            writer.row(record.scan, record.marking, record.requests, record.faults)
+            writer.row(record.scan, record.marking, record.requests, record.faults, record.pins)
 
     if args.trace:
         from pn2plc.atomic import atomic_open

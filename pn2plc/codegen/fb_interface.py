@@ -78,8 +78,7 @@ def external_interfaces(plan: NetPlan) -> list[FbInterface]:
         fb.instances.append(inst.name)
         element = f"instance '{inst.original}'"
         for pin, request in inst.requests:
-            _use(fb.inputs, pin, "request", "request: TRUE in the scan its transition fires", "BOOL",
-                 fired_by[request], element)
+            _use(fb.inputs, pin, "request", REQUEST_ROLES[inst.handshake], "BOOL", fired_by[request], element)
         for pin, value in inst.bindings:
             if pin in inst.in_outs:
                 target = inst.in_outs[pin]
@@ -102,6 +101,9 @@ def external_interfaces(plan: NetPlan) -> list[FbInterface]:
                     used.enum_values.append(literal.value)
         for pin, role, detail in read.get(inst.name, ()):
             _use(fb.outputs, pin, "output", role, "BOOL", detail, element)
+        if inst.busy is not None:
+            _use(fb.outputs, inst.busy.split(".", 1)[1], "output", "busy: TRUE while a command runs (RESET waits "
+                 "for it, unless generated with --reset-while-running)", "BOOL", None, element)
         if inst.reports_services:
             keeps = "the program keeps calling the FB and " if inst.call == "event" and inst.requests else ""
             _use(fb.outputs, "NSERVICES", "output", f"services running: while > 0 {keeps}RESET waits (unless generated with --reset-while-running)",
@@ -114,6 +116,11 @@ def external_interfaces(plan: NetPlan) -> list[FbInterface]:
 
 
 IN_OUT_ROLE = "the bound instance, passed by the program at every call of the FB"
+REQUEST_ROLES = {
+    "pulse": "request: TRUE in the scan its transition fires, FALSE for at least one call before the next",
+    "execute": "request, handshake execute: TRUE from its transition's firing until the done or error output "
+               "rises, then FALSE for at least one call before the next",
+}
 
 
 def sections(fb: FbInterface) -> tuple:

@@ -152,7 +152,24 @@ def policy_lines(net, options: GenerateOptions) -> list:
             "all": "the marking, the bound FB instances, the latched faults and FAULT_COUNT"}[options.retain]
     reset = "taken while a service runs (--reset-while-running)" if options.reset_while_running else \
         "refused while a service runs (RESET_REFUSED)"
-    return [f"Faults: {faults}.", f"Retain {options.retain}: a warm start keeps {kept}.", f"RESET: {reset}."]
+    lines = [f"Faults: {faults}.", f"Retain {options.retain}: a warm start keeps {kept}.", f"RESET: {reset}."]
+    return lines + request_lines(net)
+
+
+def request_lines(net) -> list:
+    """What the header and the report say about the request handshakes (SEMANTICS.md)."""
+    from pn2plc.model.handshakes import EXECUTE, request_pins
+
+    pins = request_pins(net)
+    if not pins:
+        return []
+    lines = ["Requests: a request pin is FALSE at one FB call at least between two requests (the next "
+             "request waits a scan), so an FB that detects its rising edge sees each one."]
+    for pin in pins:
+        if pin.handshake == EXECUTE:
+            ends = " or ".join(pin.releases)
+            lines.append(f"Handshake execute: {pin.name} is held TRUE from its request until {ends} rises.")
+    return lines
 
 
 def creation_datetime(options: GenerateOptions) -> str:
@@ -304,6 +321,7 @@ def _generate(net, options: GenerateOptions) -> GeneratedProject:
         "places": mapping["places"],
         "transitions": mapping["transitions"],
         "instances": mapping["instances"],
+        "pins": mapping["pins"],
         **target.mapping_extra(plan, options),
     }
     warnings = generation_warnings(net, plan, project.pou(plan.program), options.target)

@@ -20,6 +20,7 @@ from pn2plc.codegen.names import Namer, comment_text, is_valid_identifier, sanit
 from pn2plc.codegen.standard_fbs import StandardFb, standard_fb
 from pn2plc.errors import ModelError
 from pn2plc.model import CONTROLLABLE, MONITOR, RISING, TIMED, UNCONTROLLABLE, did_you_mean, format_duration
+from pn2plc.model.handshakes import EXECUTE, HANDSHAKE_KEYS, PULSE, instance_handshake, request_pins
 
 INT_MAX = 32767
 DINT_MAX = 2147483647
@@ -38,7 +39,8 @@ PROGRAM_INTERNAL = ("PN_K", "PN_CAND", "PN_MEM", "PN_TMR", "PN_TIMING", "PN_PULS
                     "PN_CG_U", "PN_CG_T", "PN_CG_C", "PN_ANY_U", "PN_ANY_T", "PN_ANY_C",
                     "PN_TRANSITIONS", "PN_READY", "PN_LINKED_AT", "PN_ARCS", "PN_LINKS", "PN_PA", "PN_PL",
                     "PN_ALLOC_FAULT", "PN_M_INIT", "PN_T_PHASE", "PN_T_GROUP", "PN_T_ARMED", "PN_ARC_T", "PN_ARC_P",
-                    "PN_ARC_W", "PN_ARC_KIND", "PN_LINK_P", "PN_LINK_T", "PN_HOLD", "PN_NO_FAULTS", "PN_PLACES")
+                    "PN_ARC_W", "PN_ARC_KIND", "PN_LINK_P", "PN_LINK_T", "PN_HOLD", "PN_NO_FAULTS", "PN_PLACES",
+                    "PN_REQ_LAST", "PN_EXECUTE")
 PROGRAM_RESERVED = PROGRAM_INTERFACE + PROGRAM_INTERNAL
 
 
@@ -84,11 +86,44 @@ class InstancePlan:
     standard: StandardFb | None = None  # a standard FB (TON, CTU...): called every scan, see standard_fbs
     holds: list = field(default_factory=list)  # standard FBs: [(request pin, PN_HOLD index)] held pins
     releases: list = field(default_factory=list)  # standard FBs: outputs the net reads; one TRUE releases holds
+    handshake: str = PULSE  # pulse | execute (SEMANTICS.md, request handshakes)
+    busy: str | None = None  # IEC path of the BOOL output that says a command runs (RESET waits for it)
+    pins: list = field(default_factory=list)  # [PinPlan] of its request pins
 
     @property
     def reports_services(self) -> bool:
         """The program reads its NSERVICES: it is called and says how many services run (RESET waits)."""
-        return self.has_nservices and self.call != "never"
+        return self.has_nservices and self.busy is None and self.call != "never"
+
+    @property
+    def running(self) -> str | None:
+        """TRUE while the FB says a command or service runs (its busy output, or NSERVICES > 0)."""
+        if self.busy is not None and self.call != "never":
+            return self.busy
+        return f"({self.name}.NSERVICES > 0)" if self.reports_services else None
+
+
+@dataclass(frozen=True)
+class PinPlan:
+    """A separated request pin (SEMANTICS.md, request handshakes): ``PN_REQ_LAST[index]`` is its
+    value at the FB's last call, ``PN_EXECUTE[held]`` (execute only) the command waiting for its
+    done or error."""
+
+    index: int
+    original: str  # INSTANCE.PIN as the net names it
+    instance: str  # IEC name of the instance
+    pin: str  # as the target spells it
+    held: int | None  # execute: 1-based index into PN_EXECUTE
+    drivers: tuple  # controllable transitions that drive it, in declaration order
+    releases: tuple  # execute: the sources whose rising edge ends the command
+
+    @property
+    def last(self) -> str:
+        return f"PN_REQ_LAST[{self.index}]"
+
+    @property
+    def waiting(self) -> str | None:
+        return f"PN_EXECUTE[{self.held}]" if self.held else None
 
 
 @dataclass(frozen=True)
@@ -149,6 +184,8 @@ class NetPlan:
     scalar_timers: bool = False  # flat style: PN_TMR_1, PN_TMR_2, ... instead of an ARRAY OF TON
     switched: frozenset = frozenset()  # indices of switchable monitor places
     hold_count: int = 0  # size of PN_HOLD: held request pins of standard FBs
+    pins: list = field(default_factory=list)  # [PinPlan]: the separated request pins
+    pins_of: dict = field(default_factory=dict)  # controllable transition -> [PinPlan] it drives
     watch: WatchNames = None  # the Marking and Faults outputs, by name
     # signals heard by several rising transitions: source index -> (PN_TAKEN index, listeners in
     # pass order); one edge is one event, which the first enabled listener takes
@@ -406,6 +443,8 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
         for key, value in spec.items():
             if key == "type":
                 continue
+            if key in HANDSHAKE_KEYS:
+                continue  # the handshake settings, below
             if key == "call":
                 if value not in ("event", "always", "never"):
                     raise ModelError("call must be event, always or never", element=element, key=(key,))
@@ -464,6 +503,13 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
                           if p not in in_outs and (target.pointer_initialisers or p not in pointers)]
         initial = "(" + ", ".join(f"{p} := {v}" for p, v in in_initialiser) + ")" if in_initialiser else None
         outputs = (lib or {}).get("outputs")
+        handshake = instance_handshake(original, spec)
+        busy = None
+        if handshake.busy is not None:
+            try:
+                busy = f"{inst_names[original]}.{pins.output(handshake.busy, 'busy')}"
+            except ValueError as exc:
+                raise ModelError(f"busy '{handshake.busy}': {exc}", element=element, key=("busy",)) from None
         holds = []
         if standard:
             for pin in dict.fromkeys(p for p, _r in inst_requests[original]):
@@ -475,7 +521,9 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
             pointers=pointers, in_outs=in_outs, requests=inst_requests[original], call=call,
             has_nservices=not standard and (("NSERVICES" in outputs) if outputs is not None else True),
             external=lib is None and not standard, literals=literals, standard=standard, holds=holds,
-            releases=list(read_pins.get(original, {}).values()) if standard else []))
+            releases=list(read_pins.get(original, {}).values()) if standard else [],
+            handshake=handshake.handshake, busy=busy))
+    pins, pins_of = _pin_plans(net, instances, inst_names, pins_of, source_index)
 
     if in_out:
         _check_in_outs_passed(instances, bound_types)
@@ -534,10 +582,27 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
         request_is_output=request_is_output, request_pins=request_pins, fault_index=fault_index,
         instances=instances, marking_type=mtype, marking_limit=limit, overflow_guard=guard, phases=phases,
         group_of=group_of, consumers=consumers, timer_index=timer_index, on_rise=on_rise, on_fall=on_fall,
-        hold_count=hold_count, namer=namer, watch=watch_names(net, namer, scope_names, fault_index),
+        hold_count=hold_count, pins=pins, pins_of=pins_of, namer=namer, watch=watch_names(net, namer, scope_names, fault_index),
         pointers_in_body=not target.pointer_initialisers,
         pointer_type=target.pointer_type, scalar_timers=target.scalar_timers(), switched=frozenset(p for p in range(len(net.places)) if is_switched(net, p)),
         shared_events=shared_events, shared_event_of={t: s for s, (_k, ts) in shared_events.items() for t in ts})
+
+
+def _pin_plans(net, instances, inst_names: dict, pins_of: dict, source_index: dict) -> tuple[list, dict]:
+    """The separated request pins, numbered, each on its InstancePlan too; and per driver its pins."""
+    by_name = {inst.original: inst for inst in instances}
+    plans, of_transition, held = [], {}, 0
+    for k, pin in enumerate(request_pins(net), start=1):
+        if pin.handshake == EXECUTE:
+            held += 1
+        plan = PinPlan(k, pin.name, inst_names[pin.instance], pins_of[pin.instance].request(pin.pin, "a request"),
+                       held if pin.handshake == EXECUTE else None, pin.drivers,
+                       tuple(source_index[signal] for signal in pin.releases))
+        plans.append(plan)
+        by_name[pin.instance].pins.append(plan)
+        for t in pin.drivers:
+            of_transition.setdefault(t, []).append(plan)
+    return plans, of_transition
 
 
 def _check_in_outs_passed(instances, bound_types: dict) -> None:

@@ -49,9 +49,16 @@ def _mapping_skeleton(plan: NetPlan, style) -> dict:
         transitions[t.name] = entry
     instances = {i.original: {"name": i.name, "type": i.type, "external": i.external, "call": i.call,
                               **({"nservices": f"{i.name}.NSERVICES"} if i.reports_services else {}),
+                              **({"busy": i.busy} if i.busy and i.call != "never" else {}),
+                              **({"handshake": i.handshake} if i.standard is None else {}),
                               "line": None} for i in plan.instances}
+    # the separated request pins (SEMANTICS.md, request handshakes)
+    pins = {pin.original: {"instance": pin.instance, "pin": pin.pin, "last": pin.last,
+                           **({"waiting": pin.waiting} if pin.waiting else {}),
+                           "drivers": [net.transitions[t].name for t in pin.drivers],
+                           "releases": [plan.sources[s].expr for s in pin.releases]} for pin in plan.pins}
     watched = [s for s in range(len(plan.sources)) if plan.on_rise.get(s) or plan.on_fall.get(s)]
-    return {"places": places, "transitions": transitions, "instances": instances,
+    return {"places": places, "transitions": transitions, "instances": instances, "pins": pins,
             "_mem": {s: k + 1 for k, s in enumerate(watched)}}
 
 
@@ -145,6 +152,15 @@ def build_program(plan: NetPlan, style, header: str, printer=StPrinter, retain: 
         (local if inst.standard is not None or not keeps_marking else bound).append(
             iec.Variable(inst.name, iec.Derived(inst.type), inst.initial,
                          comment_text(inst.original) if inst.original != inst.name else None))
+    if plan.pins:  # kept with the bound FBs: an FB kept by a warm start remembers what it was given
+        (bound if keeps_marking else local).append(
+            iec.Variable("PN_REQ_LAST", iec.Array(((1, len(plan.pins)),), BOOL), None,
+                         "each request pin's value at the FB's last call: TRUE holds its next request back"))
+    waiting = [pin for pin in plan.pins if pin.waiting]
+    if waiting:
+        (bound if keeps_marking else local).append(
+            iec.Variable("PN_EXECUTE", iec.Array(((1, len(waiting)),), BOOL), None,
+                         "handshake execute: the command is held until the FB's done or error rises"))
     for t, name in plan.requests.items():
         comment = comment_text(f"request of {net.transitions[t].name}")
         (outputs if plan.request_is_output[t] else local).append(iec.Variable(name, BOOL, None, comment))

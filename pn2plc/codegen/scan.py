@@ -71,8 +71,10 @@ def watched_sources(plan: NetPlan) -> list:
 
 
 def running_condition(plan: NetPlan) -> str | None:
-    """TRUE while a bound FB instance reports a running service (NSERVICES > 0), None when none can."""
-    terms = [f"({inst.name}.NSERVICES > 0)" for inst in plan.instances if inst.reports_services]
+    """TRUE while a bound FB instance says a command or service runs (its busy output, NSERVICES > 0)
+    or an execute request waits for its done or error; None when none can."""
+    terms = [inst.running for inst in plan.instances if inst.running]
+    terms += [pin.waiting for pin in plan.pins if pin.waiting]
     return " OR ".join(terms) or None
 
 
@@ -136,6 +138,7 @@ def reset_statements(plan: NetPlan, style, mapping: dict) -> list:
     if plan.fault_index:
         statements += [Assign("FaultsLatched", "PN_NO_FAULTS"), Assign("FAULT_ACTIVE", FALSE)]
     statements += [Assign("FAULT_COUNT", "0"), Assign("OVERFLOW", FALSE)]
+    statements += [Assign(pin.waiting, FALSE) for pin in plan.pins if pin.waiting]  # falls at this scan's call
     statements += reset_timers(plan, style)
     statements += settle_memories(plan, mapping)
     return statements + style.rearm(plan)
@@ -233,35 +236,66 @@ def scan_statements(plan: NetPlan, style, mapping: dict, reset_while_running: bo
     # --- 5. event-based FB calls ------------------------------------------------------
     calls = [i for i in plan.instances if i.call != "never"]
     if calls:
-        yield Comment("5. FB calls: a service FB runs when one of its requests is TRUE or a service is running")
+        yield Comment("5. FB calls: a service FB runs when a request pin is TRUE, in the call after (the pin FALSE, "
+                      "so the next request is an edge of its own) and while a service is running")
     for inst in calls:
         tag = (("instance", inst.original),)
         if inst.standard is not None:
             yield from standard_call(inst, tag)
             continue
-        pins: dict[str, list] = {}
-        for pin, req in inst.requests:
-            pins.setdefault(pin, []).append(req)
-        # a VAR_IN_OUT (an in_out binding) is passed at every call, as IEC 61131-3 requires
-        call = Call(inst.name, [(pin, " OR ".join(reqs)) for pin, reqs in pins.items()] + list(inst.in_outs.items()),
-                    element=tag)
-        if inst.call == "always" or not inst.requests:
-            yield call
-            continue
-        terms = list(dict.fromkeys(r for _p, r in inst.requests))
-        if inst.has_nservices:
-            terms.append(f"({inst.name}.NSERVICES > 0)")
-        yield if_(" OR ".join(terms), [call])
+        yield from service_call(plan, style, inst, tag)
+
+
+def pin_value(plan: NetPlan, pin) -> str:
+    """What the FB gets on a request pin in this scan: the pulse of its drivers' requests, or the
+    execute command held until its done or error."""
+    return pin.waiting or " OR ".join(plan.requests[t] for t in pin.drivers)
+
+
+def service_call(plan: NetPlan, style, inst, tag):
+    """Phase 5 for a service FB: each request pin takes its value (its drivers may fire again once it
+    has been FALSE at a call), then the call; event-based, it runs while a pin is or was just TRUE
+    or the FB says a command runs."""
+    update = []
+    for pin in inst.pins:
+        falls = f"{pin.last} AND NOT {pin.waiting}" if pin.waiting else pin.last
+        update += [if_(falls, style.mark(plan, pin.drivers)), Assign(pin.last, pin_value(plan, pin))]
+    # a VAR_IN_OUT (an in_out binding) is passed at every call, as IEC 61131-3 requires
+    call = Call(inst.name, [(pin.pin, pin.last) for pin in inst.pins] + list(inst.in_outs.items()), element=tag)
+    if inst.call == "always" or not inst.requests:
+        yield from update
+        yield call
+        return
+    terms = [term for pin in inst.pins for term in (pin.waiting or pin_value(plan, pin), pin.last)]
+    if inst.running:
+        terms.append(inst.running)
+    yield if_(" OR ".join(dict.fromkeys(terms)), [*update, call])
+
+
+def pin_free(plan: NetPlan, t: int) -> list:
+    """The tests that each request pin of t is free: FALSE at the FB's last call, and not requested
+    in this scan already (by an earlier driver, or an execute command)."""
+    tests = []
+    for pin in plan.pins_of.get(t, ()):
+        others = [plan.requests[d] for d in pin.drivers if d != t]
+        busy = [pin.last, *([pin.waiting] if pin.waiting else others)]
+        tests.append(f"NOT ({' OR '.join(busy)})" if len(busy) > 1 else f"NOT {busy[0]}")
+    return tests
 
 
 def _event_changes(plan: NetPlan, style, mapping: dict, chunk):
+    ends = {}  # source -> the execute commands its rising edge ends (their done or error)
+    for pin in plan.pins:
+        for s in pin.releases:
+            ends.setdefault(s, []).append(pin)
     for s in chunk:
         src = plan.sources[s]
         mem = f"PN_MEM[{mapping['_mem'][s]}]"
         body = [Assign(mem, src.expr)]
         for condition, targets in ((src.expr, plan.on_rise.get(s)), (f"NOT {src.expr}", plan.on_fall.get(s))):
             if targets:  # the transitions this edge may fire or release
-                body.append(if_(condition, style.mark(plan, targets)))
+                released = [Assign(pin.waiting, FALSE) for pin in ends.get(s, ())] if condition == src.expr else []
+                body.append(if_(condition, released + style.mark(plan, targets)))
         yield if_(f"{src.expr} <> {mem}", body)
 
 
@@ -323,8 +357,9 @@ def transition_statement(plan: NetPlan, style, t: int, phase: str, g: int, fired
         cond = style.enabled(plan, t)
         if t in plan.guard_source:
             cond = f"{plan.sources[plan.guard_source[t]].expr} AND {cond}"
-        cond = f"{permission(plan)} AND {cond}"
-        body = [Assign(req, FALSE), if_(cond, fired(t, extra=[Assign(req, TRUE)]))]
+        cond = " AND ".join([permission(plan), *pin_free(plan, t), cond])
+        holds = [Assign(pin.waiting, TRUE) for pin in plan.pins_of.get(t, ()) if pin.waiting]
+        body = [Assign(req, FALSE), if_(cond, fired(t, extra=[Assign(req, TRUE), *holds]))]
     return if_(cand, [Assign(cand, FALSE), *body], element=evaluate)
 
 

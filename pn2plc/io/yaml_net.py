@@ -85,8 +85,10 @@ def net_from_document(doc: Document, *, default_name: str, source: str | None = 
     constraints = _constraints(doc, {p.name for p in places}, owners)
     instances = data.get("instances") or {}
     owners.update({f"instance '{name}'": ("instances", name) for name in instances})
+    owners.update({f"fb_types '{name}'": ("fb_types", name) for name in data.get("fb_types") or {}})
     owners["on_fault"] = ("on_fault",)
     try:
+        instances = with_type_settings(instances, data.get("fb_types") or {})
         net = PetriNet(name=data.get("name", default_name), places=places, transitions=transitions,
                        constraints=constraints, instances=instances, source=source,
                        on_fault=data.get("on_fault", HOLD))
@@ -97,6 +99,30 @@ def net_from_document(doc: Document, *, default_name: str, source: str | None = 
         return net
     except ModelError as error:  # a rule only the model knows: put it on its element (and value)
         raise _located(error, doc, owners) from None
+
+
+def with_type_settings(instances: dict, fb_types: dict) -> dict:
+    """The instances with the settings of their FB type under ``fb_types`` (handshake, done, error,
+    busy) where they do not give their own; a type no instance has is refused (a typo)."""
+    by_type: dict[str, tuple] = {}
+    for name, settings in fb_types.items():
+        if name.upper() in by_type:
+            raise ModelError(f"'{by_type[name.upper()][0]}' and '{name}' are one FB type (IEC names ignore case)",
+                             element=f"fb_types '{name}'")
+        by_type[name.upper()] = (name, settings)
+    types = {spec["type"] for spec in instances.values() if isinstance(spec, dict) and isinstance(spec.get("type"), str)}
+    for upper, (name, _settings) in by_type.items():
+        if upper not in {t.upper() for t in types}:
+            raise ModelError(f"no instance has the FB type '{name}'{did_you_mean(name, sorted(types))}",
+                             element=f"fb_types '{name}'")
+    if not by_type:
+        return instances
+    merged = {}
+    for name, spec in instances.items():
+        shared = by_type.get(spec["type"].upper()) if isinstance(spec, dict) and isinstance(spec.get("type"), str) \
+            else None
+        merged[name] = {**spec, **{k: v for k, v in shared[1].items() if k not in spec}} if shared else spec
+    return merged
 
 
 def _located(error: ModelError, doc: Document, owners: dict) -> ModelError:

@@ -184,8 +184,9 @@ def kept_names(project) -> set:
 @pytest.mark.parametrize("target, style", FORMS)
 def test_the_kept_variables_are_declared_retain_in_every_target(target, style):
     net = spindle_net()
-    expected = {"none": set(), "markings": {"MARKING", "SP"},
-                "all": {"MARKING", "SP", "FAULTSLATCHED", "FAULT_ACTIVE", "FAULT_COUNT"}}
+    # the request pins' last values are kept with the FB that remembers them
+    expected = {"none": set(), "markings": {"MARKING", "SP", "PN_REQ_LAST"},
+                "all": {"MARKING", "SP", "PN_REQ_LAST", "FAULTSLATCHED", "FAULT_ACTIVE", "FAULT_COUNT"}}
     for retain, names in expected.items():
         project = generate(net, target=target, style=style, retain=retain)
         assert kept_names(project) == names, (target, style, retain)

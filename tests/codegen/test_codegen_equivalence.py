@@ -128,7 +128,8 @@ def test_reference_net_with_fb_bindings(style, alloc):
     project = generate(net, target="st", style=style, alloc=alloc)
     rows = reference_rows(net, 300, seed=3)
     assert compare(net, project, rows, STUBS) is None
-    # event-based calls: the drive is called exactly on the scans where start fires (NSERVICES stays 0)
+    # event-based calls: the drive is called exactly on the scans where start fires and on the scan after
+    # each, with the request FALSE (separated requests; NSERVICES stays 0)
     from pn2plc.semantics import simulate
 
     rt = load_generated(project, STUBS)
@@ -139,7 +140,8 @@ def test_reference_net_with_fb_bindings(style, alloc):
         rt.scan({names[o]: v for o, v in row.items() if o in names})
         fired += rec.requests[0]
     assert fired > 0
-    assert rt.read("DRV1.CALLS") == rt.read("DRV1.REQUESTS") == fired
+    assert rt.read("DRV1.REQUESTS") == fired
+    assert rt.read("DRV1.CALLS") == 2 * fired
 
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])

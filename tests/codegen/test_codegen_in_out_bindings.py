@@ -161,8 +161,8 @@ def test_every_call_of_a_binding_fb_passes_its_bound_instance(in_out_target, tmp
     # the bound type is declared before the FB types that take it (matiec reads declarations in order)
     assert text.index("FUNCTION_BLOCK SILO\n") < min(text.index(f"FUNCTION_BLOCK {t}\n") for t in SERVICES.values())
     # the calls the scan writer makes while a service runs (NSERVICES > 0) are these calls
-    assert re.search(r"IF REQ_FIL1 OR \(FIL1\.NSERVICES > 0\) THEN\n\s*FIL1\(REQ_FILL := REQ_FIL1, "
-                     r"SILO_IO := S1\);", text)
+    assert re.search(r"IF REQ_FIL1 OR PN_REQ_LAST\[1\] OR \(FIL1\.NSERVICES > 0\) THEN\n(.*\n)*?\s*"
+                     r"FIL1\(REQ_FILL := PN_REQ_LAST\[1\], SILO_IO := S1\);", text)
 
 
 def test_the_reader_finds_a_call_that_omits_the_in_out_argument(in_out_target, tmp_path):
@@ -170,7 +170,8 @@ def test_the_reader_finds_a_call_that_omits_the_in_out_argument(in_out_target, t
     project = generate(one_silo_type(tmp_path), target=in_out_target, style="flat")
     (_name, data), = project.files.items()
     text = data.decode()
-    mutant = text.replace("EMP4(REQ_EMPTY := REQ_EMP4, SILO_IO := S4);", "EMP4(REQ_EMPTY := REQ_EMP4);", 1)
+    call = re.search(r"EMP4\(REQ_EMPTY := PN_REQ_LAST\[\d+\], SILO_IO := S4\);", text).group(0)
+    mutant = text.replace(call, call.replace(", SILO_IO := S4", ""), 1)
     assert mutant != text
     assert missing_in_outs(mutant) == [(project.plan.program, "EMP4", "SILO_IO")]
 
@@ -278,7 +279,7 @@ instances:
     net = load_net(str(path))
     assert not called_without_its_binding(net)
     (_name, data), = generate(net, target=in_out_target, style="flat").files.items()
-    assert "V1(REQ := OPEN, TANK_IO := T1);" in data.decode() and "V2(" not in data.decode()
+    assert "V1(REQ := PN_REQ_LAST[1], TANK_IO := T1);" in data.decode() and "V2(" not in data.decode()
 
 
 

@@ -81,7 +81,8 @@ def test_flat_interface_conventions():
     assert "idle : DINT := 2;" in marking and "busy : DINT;" in marking  # no bounds given: DINT
     assert "DRV1 : DRIVE := (PTAXIS := ADR(AX1), SPEED := 1500);" in text
     assert "AX1 : AXIS;" in text
-    assert "IF start OR (DRV1.NSERVICES > 0) THEN" in text and "DRV1(REQ_RUN := start);" in text
+    assert "IF start OR PN_REQ_LAST[1] OR (DRV1.NSERVICES > 0) THEN" in text
+    assert "PN_REQ_LAST[1] := start;" in text and "DRV1(REQ_RUN := PN_REQ_LAST[1]);" in text
     assert decl[1].startswith("\nVAR_OUTPUT RETAIN\n") and "Marking : CELL_MARKING;" in decl[1]  # kept by a warm start
     assert "deliver : BOOL;" in decl[2] and decl[2].startswith("\nVAR_OUTPUT\n")  # the other outputs
     assert "PN_TMR : ARRAY[1..1] OF TON;" in text and m["transitions"]["cool"]["timer"] == "PN_TMR[1]"
@@ -256,8 +257,8 @@ def test_library_fb_types_of_instances_are_shipped(tmp_path, monkeypatch):
         assert {"TANK.st", "FILL.st", "F_COORDINATION.st"} <= set(p.files)
         text = p.files["F_COORDINATION.st"].decode()
         assert "F1 : FILL := (PTTANK := ADR(T1));" in text
-        # FILL has no NSERVICES output: it is called on its request only
-        assert "IF go THEN" in text and "NSERVICES" not in text
+        # FILL has no NSERVICES output: it is called on its request and once after it (the pin FALSE)
+        assert "IF go OR PN_REQ_LAST[1] THEN" in text and "NSERVICES" not in text
         assert "external FB types (not in library/, declared and called only): ELSEWHERE" in p.report
     finally:
         library.fb_catalog.cache_clear()

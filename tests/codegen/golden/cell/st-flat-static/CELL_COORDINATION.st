@@ -8,9 +8,11 @@
    Faults: on_fault hold: no request fires while a fault is latched (until ACK).
    Retain markings: a warm start keeps the marking and the bound FB instances.
    RESET: refused while a service runs (RESET_REFUSED).
+   Requests: a request pin is FALSE at one FB call at least between two requests (the next request waits a scan), so an FB that detects its rising edge sees each one.
    External FB types: not generated; the project must provide them with at least these pins.
      FUNCTION_BLOCK DRIVE (instances DRV1)
-       VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
+       VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires, FALSE for at least one call
+           before the next (start)
        VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance, set by the initialiser and re-assigned
            every scan (DRV1: AX1)
        VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
@@ -64,6 +66,7 @@ END_VAR
 VAR RETAIN
     AX1 : AXIS;
     DRV1 : DRIVE := (PTAXIS := ADR(AX1), SPEED := 1500);
+    PN_REQ_LAST : ARRAY[1..1] OF BOOL; (* each request pin's value at the FB's last call: TRUE holds its next request back *)
 END_VAR
 VAR CONSTANT
     PN_T_ARMED : ARRAY[1..5] OF BOOL := [TRUE, FALSE, 3(TRUE)]; (* candidate flags of a start: every transition but the rising listeners *)
@@ -283,7 +286,7 @@ IF PN_ANY_C THEN
         IF PN_CAND[1] THEN
             PN_CAND[1] := FALSE;
             start := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND GO AND (Marking.idle >= 1) AND (Marking.mon_cap >= 1) AND ((Marking.mon_power >= 1) OR NOT POWER) THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[1] AND GO AND (Marking.idle >= 1) AND (Marking.mon_cap >= 1) AND ((Marking.mon_power >= 1) OR NOT POWER) THEN
                 IF (Marking.busy > 2147483646) OR (Marking.mon_power < -2147483646) THEN
                     OVERFLOW := TRUE;  (* refused: a marking would overflow *)
                     FAULT_COUNT := FAULT_COUNT + 1;
@@ -299,8 +302,12 @@ IF PN_ANY_C THEN
         END_IF;
     END_IF;
 END_IF;
-(* 5. FB calls: a service FB runs when one of its requests is TRUE or a service is running *)
-IF start OR (DRV1.NSERVICES > 0) THEN
-    DRV1(REQ_RUN := start);
+(* 5. FB calls: a service FB runs when a request pin is TRUE, in the call after (the pin FALSE, so the next request is an edge of its own) and while a service is running *)
+IF start OR PN_REQ_LAST[1] OR (DRV1.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[1] THEN
+        PN_CAND[1] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[1] := start;
+    DRV1(REQ_RUN := PN_REQ_LAST[1]);
 END_IF;
 END_PROGRAM

@@ -8,9 +8,11 @@
    Faults: on_fault hold: no request fires while a fault is latched (until ACK).
    Retain markings: a warm start keeps the marking and the bound FB instances.
    RESET: refused while a service runs (RESET_REFUSED).
+   Requests: a request pin is FALSE at one FB call at least between two requests (the next request waits a scan), so an FB that detects its rising edge sees each one.
    External FB types: not generated; the project must provide them with at least these pins.
      FUNCTION_BLOCK DRIVE (instances DRV1)
-       VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires (start)
+       VAR_INPUT REQ_RUN : BOOL - request: TRUE in the scan its transition fires, FALSE for at least one call
+           before the next (start)
        VAR_INPUT PTAXIS : POINTER TO AXIS - pointer to the bound instance, set by the initialiser and re-assigned
            every scan (DRV1: AX1)
        VAR_INPUT SPEED : ANY_INT - parameter, set by the instance's initialiser (DRV1: 1500)
@@ -68,6 +70,7 @@ END_VAR
 VAR RETAIN
     AX1 : AXIS;
     DRV1 : DRIVE := (PTAXIS := ADR(AX1), SPEED := 1500);
+    PN_REQ_LAST : ARRAY[1..1] OF BOOL; (* each request pin's value at the FB's last call: TRUE holds its next request back *)
 END_VAR
 VAR CONSTANT
     PN_T_PHASE : ARRAY[1..5] OF SINT := [3, 1, 2, 1, 3]; (* 1 uncontrollable, 2 timed, 3 controllable *)
@@ -320,7 +323,7 @@ IF PN_ANY_C THEN
         IF PN_TRANSITIONS[1].CANDIDATE THEN
             PN_TRANSITIONS[1].CANDIDATE := FALSE;
             start := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND GO AND PN_TRANSITIONS[1].enabled() THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[1] AND GO AND PN_TRANSITIONS[1].enabled() THEN
                 IF PN_TRANSITIONS[1].fire() THEN
                     Marking.idle := PN_PLACES[1].MARKING;
                     Marking.busy := PN_PLACES[2].MARKING;
@@ -336,8 +339,12 @@ IF PN_ANY_C THEN
         END_IF;
     END_IF;
 END_IF;
-(* 5. FB calls: a service FB runs when one of its requests is TRUE or a service is running *)
-IF start OR (DRV1.NSERVICES > 0) THEN
-    DRV1(REQ_RUN := start);
+(* 5. FB calls: a service FB runs when a request pin is TRUE, in the call after (the pin FALSE, so the next request is an edge of its own) and while a service is running *)
+IF start OR PN_REQ_LAST[1] OR (DRV1.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[1] THEN
+        PN_TRANSITIONS[1].markCandidate();
+    END_IF;
+    PN_REQ_LAST[1] := start;
+    DRV1(REQ_RUN := PN_REQ_LAST[1]);
 END_IF;
 END_PROGRAM

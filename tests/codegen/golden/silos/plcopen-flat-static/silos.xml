@@ -673,6 +673,19 @@
                 </structValue>
               </initialValue>
             </variable>
+            <variable name="PN_REQ_LAST">
+              <type>
+                <array>
+                  <dimension lower="1" upper="12" />
+                  <baseType>
+                    <BOOL />
+                  </baseType>
+                </array>
+              </type>
+              <documentation>
+                <p xmlns="http://www.w3.org/1999/xhtml"> each request pin's value at the FB's last call: TRUE holds its next request back</p>
+              </documentation>
+            </variable>
           </localVars>
           <localVars constant="true">
             <variable name="PN_T_ARMED">
@@ -706,14 +719,15 @@
    Faults: on_fault hold: no request fires while a fault is latched (until ACK).
    Retain markings: a warm start keeps the marking and the bound FB instances.
    RESET: refused while a service runs (RESET_REFUSED).
+   Requests: a request pin is FALSE at one FB call at least between two requests (the next request waits a scan), so an FB that detects its rising edge sees each one.
    External FB types: not generated; the project must provide them with at least these pins.
      FUNCTION_BLOCK SILO (instances S1)
        (no pins used: declared only)
      FUNCTION_BLOCK SILO_WITH_MIXER_AND_HEATER (instances S2, S3, S4)
        (no pins used: declared only)
      FUNCTION_BLOCK FILLING (instances FIL1, FIL2, FIL3, FIL4)
-       VAR_INPUT REQ_FILL : BOOL - request: TRUE in the scan its transition fires (REQ_FIL1, REQ_FIL2,
-           REQ_POUR_S2_S3, REQ_POUR_S1_S4)
+       VAR_INPUT REQ_FILL : BOOL - request: TRUE in the scan its transition fires, FALSE for at least one call
+           before the next (REQ_FIL1, REQ_FIL2, REQ_POUR_S2_S3, REQ_POUR_S1_S4)
        VAR_INPUT PTSILO : REF_TO SILO or REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance,
            assigned by the program every scan; bound to instances of different types: declare it with a base type
            they all EXTEND (FIL1: S1, FIL2: S2, FIL3: S3, FIL4: S4)
@@ -722,8 +736,8 @@
        VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0 the program keeps calling the FB and RESET waits
            (unless generated with --reset-while-running)
      FUNCTION_BLOCK EMPTYING (instances EMP1, EMP2, EMP3, EMP4)
-       VAR_INPUT REQ_EMPTY : BOOL - request: TRUE in the scan its transition fires (REQ_POUR_S1_S4,
-           REQ_POUR_S2_S3, REQ_EMP3, REQ_EMP4)
+       VAR_INPUT REQ_EMPTY : BOOL - request: TRUE in the scan its transition fires, FALSE for at least one call
+           before the next (REQ_POUR_S1_S4, REQ_POUR_S2_S3, REQ_EMP3, REQ_EMP4)
        VAR_INPUT PTSILO : REF_TO SILO or REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance,
            assigned by the program every scan; bound to instances of different types: declare it with a base type
            they all EXTEND (EMP1: S1, EMP2: S2, EMP3: S3, EMP4: S4)
@@ -732,7 +746,8 @@
        VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0 the program keeps calling the FB and RESET waits
            (unless generated with --reset-while-running)
      FUNCTION_BLOCK HEATING (instances HEA2, HEA4)
-       VAR_INPUT REQ_HEAT : BOOL - request: TRUE in the scan its transition fires (REQ_HEA2, REQ_HEA4)
+       VAR_INPUT REQ_HEAT : BOOL - request: TRUE in the scan its transition fires, FALSE for at least one call
+           before the next (REQ_HEA2, REQ_HEA4)
        VAR_INPUT PTSILO : REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance, assigned by the
            program every scan (HEA2: S2, HEA4: S4)
        VAR_INPUT T_HEAT : ANY_REAL - parameter, set by the instance's initialiser (HEA2: 60.0, HEA4: 60.0)
@@ -740,7 +755,8 @@
        VAR_OUTPUT NSERVICES : INT - services running: while &gt; 0 the program keeps calling the FB and RESET waits
            (unless generated with --reset-while-running)
      FUNCTION_BLOCK MIXING (instances MIX3, MIX4)
-       VAR_INPUT REQ_MIX : BOOL - request: TRUE in the scan its transition fires (REQ_MIX3, REQ_MIX4)
+       VAR_INPUT REQ_MIX : BOOL - request: TRUE in the scan its transition fires, FALSE for at least one call
+           before the next (REQ_MIX3, REQ_MIX4)
        VAR_INPUT PTSILO : REF_TO SILO_WITH_MIXER_AND_HEATER - pointer to the bound instance, assigned by the
            program every scan (MIX3: S3, MIX4: S4)
        VAR_INPUT T_MIX : TIME - parameter, set by the instance's initialiser (MIX3: T#15s, MIX4: T#15s)
@@ -1142,7 +1158,7 @@ IF PN_ANY_C THEN
         IF PN_CAND[1] THEN
             PN_CAND[1] := FALSE;
             REQ_FIL1 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND (Marking.S1_ready &gt;= 1) THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[1] AND (Marking.S1_ready &gt;= 1) THEN
                 Marking.S1_ready := Marking.S1_ready - 1;
                 Marking.S1_filling := Marking.S1_filling + 1;
                 REQ_FIL1 := TRUE;
@@ -1153,7 +1169,7 @@ IF PN_ANY_C THEN
         IF PN_CAND[2] THEN
             PN_CAND[2] := FALSE;
             REQ_POUR_S1_S4 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND (Marking.S1_full &gt;= 1) AND (Marking.mon_pipe &gt;= 1) THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[2] AND NOT PN_REQ_LAST[3] AND (Marking.S1_full &gt;= 1) AND (Marking.mon_pipe &gt;= 1) THEN
                 Marking.S1_full := Marking.S1_full - 1;
                 Marking.S4_filling := Marking.S4_filling + 1;
                 Marking.S1_emptying := Marking.S1_emptying + 1;
@@ -1166,7 +1182,7 @@ IF PN_ANY_C THEN
         IF PN_CAND[3] THEN
             PN_CAND[3] := FALSE;
             REQ_HEA4 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND (Marking.S4_filled &gt;= 1) AND (Marking.S1_emptied &gt;= 1) THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[4] AND (Marking.S4_filled &gt;= 1) AND (Marking.S1_emptied &gt;= 1) THEN
                 Marking.S4_filled := Marking.S4_filled - 1;
                 Marking.S1_emptied := Marking.S1_emptied - 1;
                 Marking.S4_heating := Marking.S4_heating + 1;
@@ -1179,7 +1195,7 @@ IF PN_ANY_C THEN
         IF PN_CAND[4] THEN
             PN_CAND[4] := FALSE;
             REQ_MIX4 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND (Marking.S4_hot &gt;= 1) AND ((Marking.mon_power &gt;= 1) OR NOT POWER) THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[5] AND (Marking.S4_hot &gt;= 1) AND ((Marking.mon_power &gt;= 1) OR NOT POWER) THEN
                 Marking.S4_hot := Marking.S4_hot - 1;
                 Marking.S4_mixing := Marking.S4_mixing + 1;
                 Marking.mon_power := Marking.mon_power - 1;
@@ -1191,7 +1207,7 @@ IF PN_ANY_C THEN
         IF PN_CAND[5] THEN
             PN_CAND[5] := FALSE;
             REQ_EMP4 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND (Marking.S4_mixed &gt;= 1) THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[6] AND (Marking.S4_mixed &gt;= 1) THEN
                 Marking.S4_mixed := Marking.S4_mixed - 1;
                 Marking.S4_emptying := Marking.S4_emptying + 1;
                 REQ_EMP4 := TRUE;
@@ -1202,7 +1218,7 @@ IF PN_ANY_C THEN
         IF PN_CAND[6] THEN
             PN_CAND[6] := FALSE;
             REQ_FIL2 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND (Marking.S2_ready &gt;= 1) THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[7] AND (Marking.S2_ready &gt;= 1) THEN
                 Marking.S2_ready := Marking.S2_ready - 1;
                 Marking.S2_filling := Marking.S2_filling + 1;
                 REQ_FIL2 := TRUE;
@@ -1213,7 +1229,7 @@ IF PN_ANY_C THEN
         IF PN_CAND[7] THEN
             PN_CAND[7] := FALSE;
             REQ_HEA2 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND (Marking.S2_full &gt;= 1) THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[8] AND (Marking.S2_full &gt;= 1) THEN
                 Marking.S2_full := Marking.S2_full - 1;
                 Marking.S2_heating := Marking.S2_heating + 1;
                 REQ_HEA2 := TRUE;
@@ -1224,7 +1240,7 @@ IF PN_ANY_C THEN
         IF PN_CAND[8] THEN
             PN_CAND[8] := FALSE;
             REQ_POUR_S2_S3 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND (Marking.S2_hot &gt;= 1) AND (Marking.mon_pipe &gt;= 1) THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[9] AND NOT PN_REQ_LAST[10] AND (Marking.S2_hot &gt;= 1) AND (Marking.mon_pipe &gt;= 1) THEN
                 Marking.S2_hot := Marking.S2_hot - 1;
                 Marking.S3_filling := Marking.S3_filling + 1;
                 Marking.S2_emptying := Marking.S2_emptying + 1;
@@ -1237,7 +1253,7 @@ IF PN_ANY_C THEN
         IF PN_CAND[9] THEN
             PN_CAND[9] := FALSE;
             REQ_MIX3 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND (Marking.S3_filled &gt;= 1) AND (Marking.S2_emptied &gt;= 1) AND ((Marking.mon_power &gt;= 1) OR NOT POWER) THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[11] AND (Marking.S3_filled &gt;= 1) AND (Marking.S2_emptied &gt;= 1) AND ((Marking.mon_power &gt;= 1) OR NOT POWER) THEN
                 Marking.S3_filled := Marking.S3_filled - 1;
                 Marking.S2_emptied := Marking.S2_emptied - 1;
                 Marking.S3_mixing := Marking.S3_mixing + 1;
@@ -1251,7 +1267,7 @@ IF PN_ANY_C THEN
         IF PN_CAND[10] THEN
             PN_CAND[10] := FALSE;
             REQ_EMP3 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND (Marking.S3_mixed &gt;= 1) THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[12] AND (Marking.S3_mixed &gt;= 1) THEN
                 Marking.S3_mixed := Marking.S3_mixed - 1;
                 Marking.S3_emptying := Marking.S3_emptying + 1;
                 REQ_EMP3 := TRUE;
@@ -1260,42 +1276,90 @@ IF PN_ANY_C THEN
         END_IF;
     END_IF;
 END_IF;
-(* 5. FB calls: a service FB runs when one of its requests is TRUE or a service is running *)
-IF REQ_FIL1 OR (FIL1.NSERVICES &gt; 0) THEN
-    FIL1(REQ_FILL := REQ_FIL1);
+(* 5. FB calls: a service FB runs when a request pin is TRUE, in the call after (the pin FALSE, so the next request is an edge of its own) and while a service is running *)
+IF REQ_FIL1 OR PN_REQ_LAST[1] OR (FIL1.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[1] THEN
+        PN_CAND[1] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[1] := REQ_FIL1;
+    FIL1(REQ_FILL := PN_REQ_LAST[1]);
 END_IF;
-IF REQ_POUR_S1_S4 OR (EMP1.NSERVICES &gt; 0) THEN
-    EMP1(REQ_EMPTY := REQ_POUR_S1_S4);
+IF REQ_POUR_S1_S4 OR PN_REQ_LAST[2] OR (EMP1.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[2] THEN
+        PN_CAND[2] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[2] := REQ_POUR_S1_S4;
+    EMP1(REQ_EMPTY := PN_REQ_LAST[2]);
 END_IF;
-IF REQ_FIL2 OR (FIL2.NSERVICES &gt; 0) THEN
-    FIL2(REQ_FILL := REQ_FIL2);
+IF REQ_FIL2 OR PN_REQ_LAST[7] OR (FIL2.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[7] THEN
+        PN_CAND[6] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[7] := REQ_FIL2;
+    FIL2(REQ_FILL := PN_REQ_LAST[7]);
 END_IF;
-IF REQ_POUR_S2_S3 OR (EMP2.NSERVICES &gt; 0) THEN
-    EMP2(REQ_EMPTY := REQ_POUR_S2_S3);
+IF REQ_POUR_S2_S3 OR PN_REQ_LAST[9] OR (EMP2.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[9] THEN
+        PN_CAND[8] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[9] := REQ_POUR_S2_S3;
+    EMP2(REQ_EMPTY := PN_REQ_LAST[9]);
 END_IF;
-IF REQ_HEA2 OR (HEA2.NSERVICES &gt; 0) THEN
-    HEA2(REQ_HEAT := REQ_HEA2);
+IF REQ_HEA2 OR PN_REQ_LAST[8] OR (HEA2.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[8] THEN
+        PN_CAND[7] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[8] := REQ_HEA2;
+    HEA2(REQ_HEAT := PN_REQ_LAST[8]);
 END_IF;
-IF REQ_POUR_S2_S3 OR (FIL3.NSERVICES &gt; 0) THEN
-    FIL3(REQ_FILL := REQ_POUR_S2_S3);
+IF REQ_POUR_S2_S3 OR PN_REQ_LAST[10] OR (FIL3.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[10] THEN
+        PN_CAND[8] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[10] := REQ_POUR_S2_S3;
+    FIL3(REQ_FILL := PN_REQ_LAST[10]);
 END_IF;
-IF REQ_EMP3 OR (EMP3.NSERVICES &gt; 0) THEN
-    EMP3(REQ_EMPTY := REQ_EMP3);
+IF REQ_EMP3 OR PN_REQ_LAST[12] OR (EMP3.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[12] THEN
+        PN_CAND[10] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[12] := REQ_EMP3;
+    EMP3(REQ_EMPTY := PN_REQ_LAST[12]);
 END_IF;
-IF REQ_MIX3 OR (MIX3.NSERVICES &gt; 0) THEN
-    MIX3(REQ_MIX := REQ_MIX3);
+IF REQ_MIX3 OR PN_REQ_LAST[11] OR (MIX3.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[11] THEN
+        PN_CAND[9] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[11] := REQ_MIX3;
+    MIX3(REQ_MIX := PN_REQ_LAST[11]);
 END_IF;
-IF REQ_POUR_S1_S4 OR (FIL4.NSERVICES &gt; 0) THEN
-    FIL4(REQ_FILL := REQ_POUR_S1_S4);
+IF REQ_POUR_S1_S4 OR PN_REQ_LAST[3] OR (FIL4.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[3] THEN
+        PN_CAND[2] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[3] := REQ_POUR_S1_S4;
+    FIL4(REQ_FILL := PN_REQ_LAST[3]);
 END_IF;
-IF REQ_EMP4 OR (EMP4.NSERVICES &gt; 0) THEN
-    EMP4(REQ_EMPTY := REQ_EMP4);
+IF REQ_EMP4 OR PN_REQ_LAST[6] OR (EMP4.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[6] THEN
+        PN_CAND[5] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[6] := REQ_EMP4;
+    EMP4(REQ_EMPTY := PN_REQ_LAST[6]);
 END_IF;
-IF REQ_MIX4 OR (MIX4.NSERVICES &gt; 0) THEN
-    MIX4(REQ_MIX := REQ_MIX4);
+IF REQ_MIX4 OR PN_REQ_LAST[5] OR (MIX4.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[5] THEN
+        PN_CAND[4] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[5] := REQ_MIX4;
+    MIX4(REQ_MIX := PN_REQ_LAST[5]);
 END_IF;
-IF REQ_HEA4 OR (HEA4.NSERVICES &gt; 0) THEN
-    HEA4(REQ_HEAT := REQ_HEA4);
+IF REQ_HEA4 OR PN_REQ_LAST[4] OR (HEA4.NSERVICES &gt; 0) THEN
+    IF PN_REQ_LAST[4] THEN
+        PN_CAND[3] := TRUE; PN_CG_C[1] := TRUE; PN_ANY_C := TRUE;
+    END_IF;
+    PN_REQ_LAST[4] := REQ_HEA4;
+    HEA4(REQ_HEAT := PN_REQ_LAST[4]);
 END_IF;</p>
           </ST>
         </body>

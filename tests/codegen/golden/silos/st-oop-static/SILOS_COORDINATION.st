@@ -7,7 +7,8 @@
    every call is one scan. Timed transitions run on TON: a delay is accurate to one task cycle.
    Faults: on_fault hold: no request fires while a fault is latched (until ACK).
    Retain markings: a warm start keeps the marking and the bound FB instances.
-   RESET: refused while a service runs (RESET_REFUSED). *)
+   RESET: refused while a service runs (RESET_REFUSED).
+   Requests: a request pin is FALSE at one FB call at least between two requests (the next request waits a scan), so an FB that detects its rising edge sees each one. *)
 PROGRAM SILOS_COORDINATION
 VAR_INPUT
     ENABLE : BOOL := TRUE; (* FALSE: no request fires (TRUE when not connected) *)
@@ -73,6 +74,7 @@ VAR RETAIN
     EMP4 : EMPTYING := (PTSILO := ADR(S4));
     MIX4 : MIXING := (PTSILO := ADR(S4), T_MIX := T#15s);
     HEA4 : HEATING := (PTSILO := ADR(S4), T_HEAT := 60.0);
+    PN_REQ_LAST : ARRAY[1..12] OF BOOL; (* each request pin's value at the FB's last call: TRUE holds its next request back *)
 END_VAR
 VAR CONSTANT
     PN_T_PHASE : ARRAY[1..22] OF SINT := [10(3), 12(1)]; (* 1 uncontrollable, 2 timed, 3 controllable *)
@@ -595,7 +597,7 @@ IF PN_ANY_C THEN
         IF PN_TRANSITIONS[1].CANDIDATE THEN
             PN_TRANSITIONS[1].CANDIDATE := FALSE;
             REQ_FIL1 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND PN_TRANSITIONS[1].enabled() THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[1] AND PN_TRANSITIONS[1].enabled() THEN
                 IF PN_TRANSITIONS[1].fire() THEN
                     Marking.S1_ready := PN_PLACES[1].MARKING;
                     Marking.S1_filling := PN_PLACES[2].MARKING;
@@ -611,7 +613,7 @@ IF PN_ANY_C THEN
         IF PN_TRANSITIONS[2].CANDIDATE THEN
             PN_TRANSITIONS[2].CANDIDATE := FALSE;
             REQ_POUR_S1_S4 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND PN_TRANSITIONS[2].enabled() THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[2] AND NOT PN_REQ_LAST[3] AND PN_TRANSITIONS[2].enabled() THEN
                 IF PN_TRANSITIONS[2].fire() THEN
                     Marking.S1_full := PN_PLACES[3].MARKING;
                     Marking.S4_filling := PN_PLACES[4].MARKING;
@@ -629,7 +631,7 @@ IF PN_ANY_C THEN
         IF PN_TRANSITIONS[3].CANDIDATE THEN
             PN_TRANSITIONS[3].CANDIDATE := FALSE;
             REQ_HEA4 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND PN_TRANSITIONS[3].enabled() THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[4] AND PN_TRANSITIONS[3].enabled() THEN
                 IF PN_TRANSITIONS[3].fire() THEN
                     Marking.S4_filled := PN_PLACES[6].MARKING;
                     Marking.S1_emptied := PN_PLACES[7].MARKING;
@@ -647,7 +649,7 @@ IF PN_ANY_C THEN
         IF PN_TRANSITIONS[4].CANDIDATE THEN
             PN_TRANSITIONS[4].CANDIDATE := FALSE;
             REQ_MIX4 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND PN_TRANSITIONS[4].enabled() THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[5] AND PN_TRANSITIONS[4].enabled() THEN
                 IF PN_TRANSITIONS[4].fire() THEN
                     Marking.S4_hot := PN_PLACES[9].MARKING;
                     Marking.S4_mixing := PN_PLACES[10].MARKING;
@@ -664,7 +666,7 @@ IF PN_ANY_C THEN
         IF PN_TRANSITIONS[5].CANDIDATE THEN
             PN_TRANSITIONS[5].CANDIDATE := FALSE;
             REQ_EMP4 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND PN_TRANSITIONS[5].enabled() THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[6] AND PN_TRANSITIONS[5].enabled() THEN
                 IF PN_TRANSITIONS[5].fire() THEN
                     Marking.S4_mixed := PN_PLACES[11].MARKING;
                     Marking.S4_emptying := PN_PLACES[12].MARKING;
@@ -680,7 +682,7 @@ IF PN_ANY_C THEN
         IF PN_TRANSITIONS[6].CANDIDATE THEN
             PN_TRANSITIONS[6].CANDIDATE := FALSE;
             REQ_FIL2 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND PN_TRANSITIONS[6].enabled() THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[7] AND PN_TRANSITIONS[6].enabled() THEN
                 IF PN_TRANSITIONS[6].fire() THEN
                     Marking.S2_ready := PN_PLACES[13].MARKING;
                     Marking.S2_filling := PN_PLACES[14].MARKING;
@@ -696,7 +698,7 @@ IF PN_ANY_C THEN
         IF PN_TRANSITIONS[7].CANDIDATE THEN
             PN_TRANSITIONS[7].CANDIDATE := FALSE;
             REQ_HEA2 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND PN_TRANSITIONS[7].enabled() THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[8] AND PN_TRANSITIONS[7].enabled() THEN
                 IF PN_TRANSITIONS[7].fire() THEN
                     Marking.S2_full := PN_PLACES[15].MARKING;
                     Marking.S2_heating := PN_PLACES[16].MARKING;
@@ -712,7 +714,7 @@ IF PN_ANY_C THEN
         IF PN_TRANSITIONS[8].CANDIDATE THEN
             PN_TRANSITIONS[8].CANDIDATE := FALSE;
             REQ_POUR_S2_S3 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND PN_TRANSITIONS[8].enabled() THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[9] AND NOT PN_REQ_LAST[10] AND PN_TRANSITIONS[8].enabled() THEN
                 IF PN_TRANSITIONS[8].fire() THEN
                     Marking.S2_hot := PN_PLACES[17].MARKING;
                     Marking.S3_filling := PN_PLACES[18].MARKING;
@@ -730,7 +732,7 @@ IF PN_ANY_C THEN
         IF PN_TRANSITIONS[9].CANDIDATE THEN
             PN_TRANSITIONS[9].CANDIDATE := FALSE;
             REQ_MIX3 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND PN_TRANSITIONS[9].enabled() THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[11] AND PN_TRANSITIONS[9].enabled() THEN
                 IF PN_TRANSITIONS[9].fire() THEN
                     Marking.S3_filled := PN_PLACES[20].MARKING;
                     Marking.S2_emptied := PN_PLACES[21].MARKING;
@@ -749,7 +751,7 @@ IF PN_ANY_C THEN
         IF PN_TRANSITIONS[10].CANDIDATE THEN
             PN_TRANSITIONS[10].CANDIDATE := FALSE;
             REQ_EMP3 := FALSE;
-            IF ENABLE AND NOT FAULT_ACTIVE AND PN_TRANSITIONS[10].enabled() THEN
+            IF ENABLE AND NOT FAULT_ACTIVE AND NOT PN_REQ_LAST[12] AND PN_TRANSITIONS[10].enabled() THEN
                 IF PN_TRANSITIONS[10].fire() THEN
                     Marking.S3_mixed := PN_PLACES[23].MARKING;
                     Marking.S3_emptying := PN_PLACES[24].MARKING;
@@ -763,41 +765,89 @@ IF PN_ANY_C THEN
         END_IF;
     END_IF;
 END_IF;
-(* 5. FB calls: a service FB runs when one of its requests is TRUE or a service is running *)
-IF REQ_FIL1 OR (FIL1.NSERVICES > 0) THEN
-    FIL1(REQ_FILL := REQ_FIL1);
+(* 5. FB calls: a service FB runs when a request pin is TRUE, in the call after (the pin FALSE, so the next request is an edge of its own) and while a service is running *)
+IF REQ_FIL1 OR PN_REQ_LAST[1] OR (FIL1.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[1] THEN
+        PN_TRANSITIONS[1].markCandidate();
+    END_IF;
+    PN_REQ_LAST[1] := REQ_FIL1;
+    FIL1(REQ_FILL := PN_REQ_LAST[1]);
 END_IF;
-IF REQ_POUR_S1_S4 OR (EMP1.NSERVICES > 0) THEN
-    EMP1(REQ_EMPTY := REQ_POUR_S1_S4);
+IF REQ_POUR_S1_S4 OR PN_REQ_LAST[2] OR (EMP1.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[2] THEN
+        PN_TRANSITIONS[2].markCandidate();
+    END_IF;
+    PN_REQ_LAST[2] := REQ_POUR_S1_S4;
+    EMP1(REQ_EMPTY := PN_REQ_LAST[2]);
 END_IF;
-IF REQ_FIL2 OR (FIL2.NSERVICES > 0) THEN
-    FIL2(REQ_FILL := REQ_FIL2);
+IF REQ_FIL2 OR PN_REQ_LAST[7] OR (FIL2.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[7] THEN
+        PN_TRANSITIONS[6].markCandidate();
+    END_IF;
+    PN_REQ_LAST[7] := REQ_FIL2;
+    FIL2(REQ_FILL := PN_REQ_LAST[7]);
 END_IF;
-IF REQ_POUR_S2_S3 OR (EMP2.NSERVICES > 0) THEN
-    EMP2(REQ_EMPTY := REQ_POUR_S2_S3);
+IF REQ_POUR_S2_S3 OR PN_REQ_LAST[9] OR (EMP2.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[9] THEN
+        PN_TRANSITIONS[8].markCandidate();
+    END_IF;
+    PN_REQ_LAST[9] := REQ_POUR_S2_S3;
+    EMP2(REQ_EMPTY := PN_REQ_LAST[9]);
 END_IF;
-IF REQ_HEA2 OR (HEA2.NSERVICES > 0) THEN
-    HEA2(REQ_HEAT := REQ_HEA2);
+IF REQ_HEA2 OR PN_REQ_LAST[8] OR (HEA2.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[8] THEN
+        PN_TRANSITIONS[7].markCandidate();
+    END_IF;
+    PN_REQ_LAST[8] := REQ_HEA2;
+    HEA2(REQ_HEAT := PN_REQ_LAST[8]);
 END_IF;
-IF REQ_POUR_S2_S3 OR (FIL3.NSERVICES > 0) THEN
-    FIL3(REQ_FILL := REQ_POUR_S2_S3);
+IF REQ_POUR_S2_S3 OR PN_REQ_LAST[10] OR (FIL3.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[10] THEN
+        PN_TRANSITIONS[8].markCandidate();
+    END_IF;
+    PN_REQ_LAST[10] := REQ_POUR_S2_S3;
+    FIL3(REQ_FILL := PN_REQ_LAST[10]);
 END_IF;
-IF REQ_EMP3 OR (EMP3.NSERVICES > 0) THEN
-    EMP3(REQ_EMPTY := REQ_EMP3);
+IF REQ_EMP3 OR PN_REQ_LAST[12] OR (EMP3.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[12] THEN
+        PN_TRANSITIONS[10].markCandidate();
+    END_IF;
+    PN_REQ_LAST[12] := REQ_EMP3;
+    EMP3(REQ_EMPTY := PN_REQ_LAST[12]);
 END_IF;
-IF REQ_MIX3 OR (MIX3.NSERVICES > 0) THEN
-    MIX3(REQ_MIX := REQ_MIX3);
+IF REQ_MIX3 OR PN_REQ_LAST[11] OR (MIX3.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[11] THEN
+        PN_TRANSITIONS[9].markCandidate();
+    END_IF;
+    PN_REQ_LAST[11] := REQ_MIX3;
+    MIX3(REQ_MIX := PN_REQ_LAST[11]);
 END_IF;
-IF REQ_POUR_S1_S4 OR (FIL4.NSERVICES > 0) THEN
-    FIL4(REQ_FILL := REQ_POUR_S1_S4);
+IF REQ_POUR_S1_S4 OR PN_REQ_LAST[3] OR (FIL4.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[3] THEN
+        PN_TRANSITIONS[2].markCandidate();
+    END_IF;
+    PN_REQ_LAST[3] := REQ_POUR_S1_S4;
+    FIL4(REQ_FILL := PN_REQ_LAST[3]);
 END_IF;
-IF REQ_EMP4 OR (EMP4.NSERVICES > 0) THEN
-    EMP4(REQ_EMPTY := REQ_EMP4);
+IF REQ_EMP4 OR PN_REQ_LAST[6] OR (EMP4.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[6] THEN
+        PN_TRANSITIONS[5].markCandidate();
+    END_IF;
+    PN_REQ_LAST[6] := REQ_EMP4;
+    EMP4(REQ_EMPTY := PN_REQ_LAST[6]);
 END_IF;
-IF REQ_MIX4 OR (MIX4.NSERVICES > 0) THEN
-    MIX4(REQ_MIX := REQ_MIX4);
+IF REQ_MIX4 OR PN_REQ_LAST[5] OR (MIX4.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[5] THEN
+        PN_TRANSITIONS[4].markCandidate();
+    END_IF;
+    PN_REQ_LAST[5] := REQ_MIX4;
+    MIX4(REQ_MIX := PN_REQ_LAST[5]);
 END_IF;
-IF REQ_HEA4 OR (HEA4.NSERVICES > 0) THEN
-    HEA4(REQ_HEAT := REQ_HEA4);
+IF REQ_HEA4 OR PN_REQ_LAST[4] OR (HEA4.NSERVICES > 0) THEN
+    IF PN_REQ_LAST[4] THEN
+        PN_TRANSITIONS[3].markCandidate();
+    END_IF;
+    PN_REQ_LAST[4] := REQ_HEA4;
+    HEA4(REQ_HEAT := PN_REQ_LAST[4]);
 END_IF;
 END_PROGRAM

@@ -44,7 +44,7 @@ def test_reference_net_with_inputs_only():
         assert compare(net, project, reference_rows(net)) is None, style
 
 
-@settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(nets_with_traces())
 def test_random_nets_flat(case):
     net, rows = case

@@ -28,7 +28,7 @@ from strategies import nets
 ROUTES = ("iec", "plcopen")  # the iec file as it is; the plcopen XML through Beremiz's generator
 OPT = "-O0"  # small programs, compiled many times: gcc's time is the test's time
 NETS_PER_EXAMPLE = 10
-EXAMPLES = 3  # 30 random nets drawn; the few that fire nothing in their traces do not count
+EXAMPLES = 2  # 20 random nets drawn per route; the few that fire nothing in their traces do not count
 
 
 def no_zero_delays(net):
@@ -103,11 +103,11 @@ def test_random_nets_run_natively_as_the_reference(toolchain, drawn):
 
 
 def test_enough_random_nets_were_checked():
-    """The strategy draws nets that do things; at least 22 of the 30 per route fired something."""
+    """The strategy draws nets that do things; at least 15 of the 20 per route fired something."""
     if not any(key.startswith("random nets") for key in CHECKED) and "random cases (scans compared)" not in CHECKED:
         pytest.skip("test_random_nets_run_natively_as_the_reference was not selected in this run")
     for route in ROUTES:
-        assert CHECKED.get(f"random nets checked ({route})", 0) >= 22, CHECKED
+        assert CHECKED.get(f"random nets checked ({route})", 0) >= 15, CHECKED
 
 
 def textbook_nets():

@@ -6,6 +6,7 @@ import json
 import sys
 
 from pn2plc.cli.common import load, memory_size, out, supervised
+from pn2plc.model.handshakes import request_pins
 
 # check is quick by default: the listener search stops here unless --max-memory says otherwise
 CHECK_MAX_MEMORY = 256 * 1024 ** 2
@@ -49,6 +50,10 @@ def run(args) -> int:
         out(f"  inputs       {', '.join(net.input_names)}")
     if net.instances:
         out(f"  instances    {', '.join(str(k) for k in net.instances)}")
+    for pin in request_pins(net):  # SEMANTICS.md, request handshakes
+        ends = f", held until {' or '.join(pin.releases)} rises" if pin.releases else ""
+        drivers = ", ".join(net.transitions[t].name for t in pin.drivers)
+        out(f"  request pin  {pin.name}: handshake {pin.handshake}{ends} (requested by {drivers})")
     return 0
 
 

@@ -45,8 +45,10 @@ from pn2plc.io.pnml_read import PN2PLC_TOOL, PnmlWarning, RawNet, read_raw
 from pn2plc.model import (
     CONTROLLABLE,
     EDGES,
+    HOLD,
     KINDS,
     MONITOR,
+    ON_FAULT_POLICIES,
     PLANT,
     TIMED,
     UNCONTROLLABLE,
@@ -228,9 +230,10 @@ def _build(raw: RawNet, path: Path, uncontrollable, side_file) -> PnmlDocument:
         arcs[place] = arcs.get(place, 0) + arc.weight
     constraints: list[Constraint] = []
     instances: dict = {}
+    on_fault = HOLD
     named_by_tool: set[str] = set()
     if raw.toolspecific is not None:
-        net_name, constraints, instances = _apply_toolspecific(raw, places, transitions, net_name,
+        net_name, constraints, instances, on_fault = _apply_toolspecific(raw, places, transitions, net_name,
                                                                constraints, instances, named_by_tool, warnings)
     net_named = raw.id in named_by_tool  # ids are unique over the net and its nodes
     for ident, change in renamed.items():
@@ -271,7 +274,7 @@ def _build(raw: RawNet, path: Path, uncontrollable, side_file) -> PnmlDocument:
         warnings.append(PnmlWarning(f"the net {what} {given!r} is not an identifier: named {net_name!r}", file,
                                     raw.line, f"net '{raw.id}'"))
     net = PetriNet(name=net_name, places=tuple(place_objects), transitions=tuple(transition_objects),
-                   constraints=tuple(constraints), instances=instances, source=file)
+                   constraints=tuple(constraints), instances=instances, source=file, on_fault=on_fault)
     final_names = {ident: rec["name"] for ident, rec in {**places, **transitions}.items()}
     layout = {final_names[i]: n.position for i, n in raw.nodes.items() if n.position is not None}
     tools = {final_names[i]: n.tools for i, n in raw.nodes.items() if n.tools}
@@ -287,6 +290,7 @@ def _apply_toolspecific(raw, places, transitions, net_name, constraints, instanc
     from pn2plc.io.safexml import localname
 
     tool = raw.toolspecific
+    on_fault = HOLD
 
     def fail(message, element, what):
         return Pn2plcError(message, file=raw.file, line=element.sourceline,
@@ -300,6 +304,11 @@ def _apply_toolspecific(raw, places, transitions, net_name, constraints, instanc
             if entry.get("name"):
                 net_name = entry.get("name")
                 named.add(raw.id)
+            if entry.get("on_fault") is not None:
+                if entry.get("on_fault") not in ON_FAULT_POLICIES:
+                    raise fail(f"on_fault must be {' or '.join(ON_FAULT_POLICIES)}, not {entry.get('on_fault')!r}",
+                               entry, "net")
+                on_fault = entry.get("on_fault")
         elif tag in ("place", "transition"):
             ident = entry.get("id") or ""
             table = places if tag == "place" else transitions
@@ -361,7 +370,7 @@ def _apply_toolspecific(raw, places, transitions, net_name, constraints, instanc
                 raise fail(f"instances are not valid JSON: {exc}", entry, "instances") from None
             if not isinstance(instances, dict):
                 raise fail("instances must be a mapping", entry, "instances")
-    return net_name, constraints, instances
+    return net_name, constraints, instances, on_fault
 
 
 def _transition_attributes(record: dict, values: dict, fail) -> None:

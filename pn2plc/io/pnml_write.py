@@ -23,7 +23,7 @@ from pn2plc import __version__
 from pn2plc.atomic import write_bytes
 from pn2plc.io.pnml_read import PN2PLC_TOOL, PNML_NAMESPACE
 from pn2plc.errors import Pn2plcError
-from pn2plc.model import MONITOR, RISING, PetriNet, format_duration
+from pn2plc.model import HOLD, MONITOR, RISING, PetriNet, format_duration
 
 PNML_NS = PNML_NAMESPACE
 PTNET_TYPE = "http://www.pnml.org/version-2009/grammar/ptnet"
@@ -196,7 +196,10 @@ def _position(parent, xy):
 
 def _toolspecific(net: PetriNet, place_ids, transition_ids):
     tool = etree.Element(_q("toolspecific"), tool=PN2PLC_TOOL, version=__version__)
-    etree.SubElement(tool, _q("net"), name=net.name, format=TOOLSPECIFIC_FORMAT)
+    net_attrs = {"name": net.name, "format": TOOLSPECIFIC_FORMAT}
+    if net.on_fault != HOLD:  # the default is left out, as net.yaml does
+        net_attrs["on_fault"] = net.on_fault
+    etree.SubElement(tool, _q("net"), net_attrs)
     for p in net.places:
         attrs = {"id": place_ids[p.name], "name": p.name}
         if p.label is not None:

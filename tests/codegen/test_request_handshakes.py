@@ -283,6 +283,18 @@ def test_the_cli_refuses_a_bad_handshake_with_exit_2_and_writes_nothing(tmp_path
     assert not out.exists()
 
 
+def test_check_lists_the_request_pins_with_their_handshakes(tmp_path):
+    import subprocess
+    import sys
+
+    path = tmp_path / "axis.yaml"
+    path.write_text(AXIS, encoding="utf-8")
+    done = subprocess.run([sys.executable, "-m", "pn2plc", "check", str(path)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "request pin  AX1.Execute: handshake execute, held until AX1.Done or AX1.Error rises (requested by " \
+           "START_MOVE)" in done.stdout
+
+
 def test_an_instance_key_wins_over_its_fb_type():
     net = parse_net_yaml(AXIS.replace("AX1: {type: MC_MOVE, Position: 100.0}",
                                       "AX1: {type: MC_MOVE, Position: 100.0, handshake: pulse}"))

@@ -1,10 +1,12 @@
 """PNML out and back in: equal models, kept ids and layout, same bytes every time."""
 
 import importlib.util
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
+from hypothesis import strategies as st
 from lxml import etree
 
 from pnml.pnml_helpers import GOOD, REAL
@@ -89,8 +91,9 @@ def test_yaml_pnml_yaml_rich_net(tmp_path):
 
 
 @settings(max_examples=60)
-@given(nets())
-def test_random_nets_round_trip(net):
+@given(nets(), st.sampled_from(["hold", "continue"]))
+def test_random_nets_round_trip(net, on_fault):
+    net = replace(net, on_fault=on_fault)  # pn2plc's toolspecific block carries the fault policy
     data = pnml_bytes(net)
     check_structure(data)
     assert pnml_bytes(net) == data  # deterministic
@@ -201,3 +204,14 @@ def test_the_supervised_silo_example_reimports_equal(tmp_path):
     # the pour requests drive two FB inputs each; both survive the round trip
     assert back.transition("REQ_POUR_S1_S4").requests == ("EMP1.REQ_EMPTY", "FIL4.REQ_FILL")
     assert [p.name for p in back.monitor_places] == ["mon_pipe", "mon_power"]
+
+
+def test_a_bad_fault_policy_in_the_toolspecific_block_is_a_located_error(tmp_path):
+    net = PetriNet("n", (Place("a", 1),), (Transition("t", pre={"a": 1}),), on_fault="continue")
+    data = pnml_bytes(net)
+    assert b'on_fault="continue"' in data and b"on_fault" not in pnml_bytes(replace(net, on_fault="hold"))
+    path = tmp_path / "net.pnml"
+    path.write_bytes(data.replace(b'on_fault="continue"', b'on_fault="stop"'))
+    with pytest.raises(Pn2plcError, match=r"on_fault must be hold or continue, not 'stop'") as error:
+        read_pnml(path)
+    assert error.value.line is not None and str(path) in str(error.value)

@@ -139,6 +139,8 @@ def reset_statements(plan: NetPlan, style, mapping: dict) -> list:
         statements += [Assign("FaultsLatched", "PN_NO_FAULTS"), Assign("FAULT_ACTIVE", FALSE)]
     statements += [Assign("FAULT_COUNT", "0"), Assign("OVERFLOW", FALSE)]
     statements += [Assign(pin.waiting, FALSE) for pin in plan.pins if pin.waiting]  # falls at this scan's call
+    # a standard FB's held pin (a TON's IN) drops, so the timer a request of the old marking started stops
+    statements += [Assign(f"PN_HOLD[{k}]", FALSE) for inst in plan.instances for _pin, k in inst.holds]
     statements += reset_timers(plan, style)
     statements += settle_memories(plan, mapping)
     return statements + style.rearm(plan)

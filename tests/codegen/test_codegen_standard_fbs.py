@@ -184,3 +184,19 @@ instances:
     # (TAKE and GO both fire in each of those scans), and the GO of scan 6, once Q fell, starts the next
     assert fired["TAKE"][:6] == [1, 2, 3, 4, 5, 7]
     assert fired["GO"][:7] == [0, 2, 3, 4, 5, 6, 8]
+
+
+@pytest.mark.parametrize("target,style", [("st", "flat"), ("st", "oop"), ("plcopen", "flat")])
+def test_a_reset_stops_the_timer_a_request_of_the_old_marking_started(target, style):
+    """RESET puts the marking back to m0; the TON that GO started must not complete into it later
+    (its held IN drops with the RESET), or its Q would be a FAULT of the fresh coordination."""
+    net = parse_net_yaml(TIMER.replace("    request: T1.IN", "    request: T1.IN\n    guard: G"))
+    emitted = EmittedEngine(net, Options(target=target, style=style))
+    reference = ReferenceEngine(net, dt_ms=10)
+    rows = [{"G": True}, {"RESET": True}] + [{"RESET": True}] * 10
+    for k, row in enumerate(rows):
+        row = emitted.observe(row)
+        want, got = reference.scan(row), emitted.scan(row)
+        assert (got.marking, got.requests, got.faults) == (want.marking, want.requests, want.faults), k
+        assert not row.get("T1.Q") and got.fault_count == 0, k
+    assert got.marking == (1, 0)

@@ -341,3 +341,19 @@ def test_simulate_with_the_s7_files_writes_the_reference_trace(tmp_path):
                      *extra, "--trace", str(out)]) == 0
         traces[engine] = out.read_bytes()
     assert traces["st"] == traces["reference"] and traces["st"].count(b"\n") > 20
+
+
+def test_an_fb_type_named_like_the_targets_own_blocks_is_refused_at_its_line(tmp_path, capsys):
+    path = tmp_path / "n.yaml"
+    path.write_text("""name: n
+places: [{name: a, marking: 1}, {name: b}]
+transitions:
+  - {name: go, pre: {a: 1}, post: {b: 1}, request: V1.REQ}
+  - {name: back, kind: uncontrollable, pre: {b: 1}, post: {a: 1}, event: V1.DONE}
+instances:
+  V1: {type: N_COORDINATION_CYCLE}
+""", encoding="utf-8")
+    assert main(["generate", str(path), "-o", str(tmp_path / "out"), "--target", "s7"]) == 2
+    err = capsys.readouterr().err
+    assert f"{path}:7:" in err and "instance 'V1'" in err and "cyclic OB N_COORDINATION_CYCLE" in err
+    assert "Traceback" not in err and not (tmp_path / "out").exists()

@@ -32,7 +32,7 @@ from functools import lru_cache
 from pn2plc.codegen.printer import StPrinter
 from pn2plc.codegen.statements import Assign, Call, Case, For, If
 from pn2plc.codegen.targets.base import Target, register
-from pn2plc.errors import Pn2plcError
+from pn2plc.errors import ModelError, Pn2plcError
 
 # TIA Portal's instruction types for the IEC standard FBs (multi-instances of them).
 STANDARD_FB_TYPES = {"TON": "TON_TIME", "TOF": "TOF_TIME", "TP": "TP_TIME", "CTU": "CTU_INT", "CTD": "CTD_INT",
@@ -145,11 +145,12 @@ class S7(Target):
     @classmethod
     def check_plan(cls, plan) -> None:
         names = cls.names(plan)
-        taken = {inst.type.upper() for inst in plan.instances}
+        typed = {inst.type.upper(): inst.original for inst in plan.instances}
         for role in ("db", "ob"):
-            if names[role].upper() in taken:
-                raise Pn2plcError(f"the s7 target names its {'instance DB' if role == 'db' else 'cyclic OB'} "
-                                  f"{names[role]}, which is an FB type of the net: rename the FB type")
+            if names[role].upper() in typed:
+                raise ModelError(f"the s7 target names its {'instance DB' if role == 'db' else 'cyclic OB'} "
+                                 f"{names[role]}, which is an FB type of the net: rename the FB type",
+                                 element=f"instance '{typed[names[role].upper()]}'", key=("type",))
 
     @classmethod
     def warnings(cls, plan) -> tuple:

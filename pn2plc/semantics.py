@@ -231,6 +231,12 @@ class ReferenceEngine:
             self._settle_memories(inputs)
             self._reset_timers()
             self._first_scan = False
+            # a command still held (a warm start kept it) may have ended before the stop: a PLCopen FB
+            # holds its Done TRUE while Execute is, so that TRUE is its end, not a stale value
+            for k in self._execute:
+                if self._held[k]:
+                    for signal in self.pins[k].releases:
+                        self._memory[signal] = False
         refused = False
         if self._rising("RESET", inputs):
             running = any(inputs.get(name, False) for name in self._running_inputs) or any(self._held)

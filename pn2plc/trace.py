@@ -33,8 +33,8 @@ _DIRECTIVES = (RESTART, DT)
 
 def control_columns(net, running: Iterable[str] = ()) -> list[str]:
     """The columns an input file may have besides the net's signals: the program's control
-    inputs and ``<instance>.NSERVICES`` of the FB instances in ``running`` (those that report
-    running services)."""
+    inputs and ``<instance>.NSERVICES`` (or its busy output) of the FB instances in ``running``
+    (those that report running services or commands)."""
     from pn2plc.model.handshakes import running_input
     from pn2plc.semantics import CONTROL_INPUTS
 

@@ -91,19 +91,34 @@ def nets(draw, max_places: int = 6, max_transitions: int = 7, monitors: bool = T
 
 
 def _execute_handshake(draw, transitions: list, fbs: list) -> tuple[list, dict]:
-    """Half the time one instance takes its commands under ``handshake: execute``: every request to
-    it drives its one EXECUTE pin, a rising output the net listens to is its done (another, or none,
-    its error), and it may have a BUSY output."""
-    if not fbs or not draw(st.booleans()):
+    """Three times in four, one instance takes its commands under ``handshake: execute``: every
+    request to it drives its one EXECUTE pin (a controllable transition is made to request it if
+    none does), a rising output the net listens to is its done (a rising transition is made to
+    listen to one if none does; another, or none, its error and its aborted), and it may have a
+    BUSY output."""
+    controllable = [i for i, t in enumerate(transitions) if t.kind == "controllable"]
+    rising = [i for i, t in enumerate(transitions) if t.kind == "uncontrollable" and t.edge == "rising"]
+    if not fbs or not controllable or not rising or not draw(st.integers(0, 3)):
         return transitions, {}
     name = draw(st.sampled_from(fbs))
-    heard = sorted({t.event.split(".")[1] for t in transitions if t.kind == "uncontrollable" and t.edge == "rising"
-                    and t.event and t.event.split(".")[0] == name})
-    if not heard:
-        return transitions, {}
+    transitions = list(transitions)
+    if not any(r.split(".")[0] == name for i in controllable for r in transitions[i].requests):
+        i = draw(st.sampled_from(controllable))
+        transitions[i] = replace(transitions[i], request=[*transitions[i].requests, f"{name}.EXECUTE"])
+
+    def heard_of(name):
+        return sorted({t.event.split(".")[1] for t in transitions if t.kind == "uncontrollable"
+                       and t.edge == "rising" and t.event and t.event.split(".")[0] == name})
+
+    if not heard_of(name):
+        i = draw(st.sampled_from(rising))
+        transitions[i] = replace(transitions[i], signal=None, event=f"{name}.DONE{i}")
+    heard = heard_of(name)
     done = draw(st.sampled_from(heard))
     others = [h for h in heard if h != done]
     error = draw(st.sampled_from(others)) if others and draw(st.booleans()) else "none"
+    others = [h for h in others if h != error]
+    aborted = draw(st.sampled_from(others)) if others and draw(st.booleans()) else "none"
 
     def to_execute(t):
         if t.kind != "controllable" or not t.requests:
@@ -111,7 +126,8 @@ def _execute_handshake(draw, transitions: list, fbs: list) -> tuple[list, dict]:
         pins = list(dict.fromkeys(f"{name}.EXECUTE" if r.split(".")[0] == name else r for r in t.requests))
         return replace(t, request=pins[0] if len(pins) == 1 else pins)
 
-    spec = {"handshake": "execute", "done": done, "error": error, "busy": draw(st.sampled_from(["none", "BUSY"]))}
+    spec = {"handshake": "execute", "done": done, "error": error, "aborted": aborted,
+            "busy": draw(st.sampled_from(["none", "BUSY"]))}
     return [to_execute(t) for t in transitions], {name: spec}
 
 

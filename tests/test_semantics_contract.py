@@ -142,8 +142,9 @@ class Contract:
                 self.handshake.setdefault(key, mode)
                 if mode == "execute":
                     outputs = {spec.get("done", "Done").upper()}
-                    if spec.get("error", "Error") != "none":
-                        outputs.add(spec.get("error", "Error").upper())
+                    for end, default in (("error", "Error"), ("aborted", "CommandAborted")):
+                        if spec.get(end, default) != "none":
+                            outputs.add(spec.get(end, default).upper())
                     self.ends[key] = {u.input_signal for u in self.net.transitions if u.kind == "uncontrollable"
                                       and u.input_signal.split(".")[0] == inst
                                       and u.input_signal.split(".")[-1].upper() in outputs}
@@ -187,6 +188,9 @@ class Contract:
         if self.first:
             self.before = {s: value.get(s, False) for s in rising_signals | {"ACK", "RESET"}}
             self.timer_start, self.first = {}, False
+            for pin, ends in self.ends.items():  # a kept command's end may have come before the stop
+                if self.waiting[pin]:
+                    self.before.update(dict.fromkeys(ends, False))
 
         def edge(s):
             hit = value.get(s, False) and not self.before[s]

@@ -51,7 +51,7 @@ def run(args) -> int:
     if net.instances:
         out(f"  instances    {', '.join(str(k) for k in net.instances)}")
     for pin in request_pins(net):  # SEMANTICS.md, request handshakes
-        ends = f", held until {' or '.join(pin.releases)} rises" if pin.releases else ""
+        ends = f", held until {pin.ends_text} rises" if pin.releases else ""
         drivers = ", ".join(net.transitions[t].name for t in pin.drivers)
         out(f"  request pin  {pin.name}: handshake {pin.handshake}{ends} (requested by {drivers})")
     return 0

@@ -102,8 +102,9 @@ def external_interfaces(plan: NetPlan) -> list[FbInterface]:
         for pin, role, detail in read.get(inst.name, ()):
             _use(fb.outputs, pin, "output", role, "BOOL", detail, element)
         if inst.busy is not None:
-            _use(fb.outputs, inst.busy.split(".", 1)[1], "output", "busy: TRUE while a command runs (RESET waits "
-                 "for it, unless generated with --reset-while-running)", "BOOL", None, element)
+            keeps = "the program keeps calling the FB and " if inst.call == "event" and inst.requests else ""
+            _use(fb.outputs, inst.busy.split(".", 1)[1], "output", f"busy: TRUE while a command runs ({keeps}RESET "
+                 f"waits for it, unless generated with --reset-while-running)", "BOOL", None, element)
         if inst.reports_services:
             keeps = "the program keeps calling the FB and " if inst.call == "event" and inst.requests else ""
             _use(fb.outputs, "NSERVICES", "output", f"services running: while > 0 {keeps}RESET waits (unless generated with --reset-while-running)",

@@ -150,8 +150,11 @@ def policy_lines(net, options: GenerateOptions) -> list:
     kept = {"none": "nothing (a warm start is a cold start)",
             "markings": "the marking and the bound FB instances",
             "all": "the marking, the bound FB instances, the latched faults and FAULT_COUNT"}[options.retain]
-    reset = "taken while a service runs (--reset-while-running)" if options.reset_while_running else \
-        "refused while a service runs (RESET_REFUSED)"
+    from pn2plc.model.handshakes import EXECUTE, request_pins
+
+    runs = "a service or command" if any(pin.handshake == EXECUTE for pin in request_pins(net)) else "a service"
+    reset = f"taken while {runs} runs (--reset-while-running)" if options.reset_while_running else \
+        f"refused while {runs} runs (RESET_REFUSED)"
     lines = [f"Faults: {faults}.", f"Retain {options.retain}: a warm start keeps {kept}.", f"RESET: {reset}."]
     return lines + request_lines(net)
 
@@ -167,8 +170,7 @@ def request_lines(net) -> list:
              "request waits a scan), so an FB that detects its rising edge sees each one."]
     for pin in pins:
         if pin.handshake == EXECUTE:
-            ends = " or ".join(pin.releases)
-            lines.append(f"Handshake execute: {pin.name} is held TRUE from its request until {ends} rises.")
+            lines.append(f"Handshake execute: {pin.name} is held TRUE from its request until {pin.ends_text} rises.")
     return lines
 
 

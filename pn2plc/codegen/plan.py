@@ -40,7 +40,7 @@ PROGRAM_INTERNAL = ("PN_K", "PN_CAND", "PN_MEM", "PN_TMR", "PN_TIMING", "PN_PULS
                     "PN_TRANSITIONS", "PN_READY", "PN_LINKED_AT", "PN_ARCS", "PN_LINKS", "PN_PA", "PN_PL",
                     "PN_ALLOC_FAULT", "PN_M_INIT", "PN_T_PHASE", "PN_T_GROUP", "PN_T_ARMED", "PN_ARC_T", "PN_ARC_P",
                     "PN_ARC_W", "PN_ARC_KIND", "PN_LINK_P", "PN_LINK_T", "PN_HOLD", "PN_NO_FAULTS", "PN_PLACES",
-                    "PN_REQ_LAST", "PN_EXECUTE")
+                    "PN_REQ_LAST", "PN_EXECUTE", "PN_REQ_NOW")
 PROGRAM_RESERVED = PROGRAM_INTERFACE + PROGRAM_INTERNAL
 
 
@@ -116,6 +116,7 @@ class PinPlan:
     held: int | None  # execute: 1-based index into PN_EXECUTE
     drivers: tuple  # controllable transitions that drive it, in declaration order
     releases: tuple  # execute: the sources whose rising edge ends the command
+    now: int | None = None  # pulse with several drivers: 1-based index into PN_REQ_NOW
 
     @property
     def last(self) -> str:
@@ -124,6 +125,11 @@ class PinPlan:
     @property
     def waiting(self) -> str | None:
         return f"PN_EXECUTE[{self.held}]" if self.held else None
+
+    @property
+    def requested(self) -> str | None:
+        """Pulse with several drivers: TRUE once one of them fired in this scan (ended at the call)."""
+        return f"PN_REQ_NOW[{self.now}]" if self.now else None
 
 
 @dataclass(frozen=True)
@@ -519,11 +525,13 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
         instances.append(InstancePlan(
             name=inst_names[original], original=original, type=fb_type, initial=initial, bindings=bindings,
             pointers=pointers, in_outs=in_outs, requests=inst_requests[original], call=call,
-            has_nservices=not standard and (("NSERVICES" in outputs) if outputs is not None else True),
+            # a command FB (PLCopen) says it runs through busy, never through NSERVICES
+            has_nservices=not standard and handshake.handshake != EXECUTE
+            and (("NSERVICES" in outputs) if outputs is not None else True),
             external=lib is None and not standard, literals=literals, standard=standard, holds=holds,
             releases=list(read_pins.get(original, {}).values()) if standard else [],
             handshake=handshake.handshake, busy=busy))
-    pins, pins_of = _pin_plans(net, instances, inst_names, pins_of, source_index)
+    pin_plans, driven_pins = _pin_plans(net, instances, inst_names, pins_of, source_index)
 
     if in_out:
         _check_in_outs_passed(instances, bound_types)
@@ -582,22 +590,25 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
         request_is_output=request_is_output, request_pins=request_pins, fault_index=fault_index,
         instances=instances, marking_type=mtype, marking_limit=limit, overflow_guard=guard, phases=phases,
         group_of=group_of, consumers=consumers, timer_index=timer_index, on_rise=on_rise, on_fall=on_fall,
-        hold_count=hold_count, pins=pins, pins_of=pins_of, namer=namer, watch=watch_names(net, namer, scope_names, fault_index),
+        hold_count=hold_count, pins=pin_plans, pins_of=driven_pins, namer=namer, watch=watch_names(net, namer, scope_names, fault_index),
         pointers_in_body=not target.pointer_initialisers,
         pointer_type=target.pointer_type, scalar_timers=target.scalar_timers(), switched=frozenset(p for p in range(len(net.places)) if is_switched(net, p)),
         shared_events=shared_events, shared_event_of={t: s for s, (_k, ts) in shared_events.items() for t in ts})
 
 
-def _pin_plans(net, instances, inst_names: dict, pins_of: dict, source_index: dict) -> tuple[list, dict]:
-    """The separated request pins, numbered, each on its InstancePlan too; and per driver its pins."""
+def _pin_plans(net, instances, inst_names: dict, fb_pins: dict, source_index: dict) -> tuple[list, dict]:
+    """The separated request pins, numbered, each on its InstancePlan too; and per driver its pins
+    (``fb_pins``: instance -> its FbPins, for the pins as the target spells them)."""
     by_name = {inst.original: inst for inst in instances}
-    plans, of_transition, held = [], {}, 0
+    plans, of_transition, held, now = [], {}, 0, 0
     for k, pin in enumerate(request_pins(net), start=1):
-        if pin.handshake == EXECUTE:
-            held += 1
-        plan = PinPlan(k, pin.name, inst_names[pin.instance], pins_of[pin.instance].request(pin.pin, "a request"),
-                       held if pin.handshake == EXECUTE else None, pin.drivers,
-                       tuple(source_index[signal] for signal in pin.releases))
+        execute = pin.handshake == EXECUTE
+        held += execute
+        shared = not execute and len(pin.drivers) > 1
+        now += shared
+        plan = PinPlan(k, pin.name, inst_names[pin.instance], fb_pins[pin.instance].request(pin.pin, "a request"),
+                       held if execute else None, pin.drivers,
+                       tuple(source_index[signal] for signal in pin.releases), now if shared else None)
         plans.append(plan)
         by_name[pin.instance].pins.append(plan)
         for t in pin.drivers:

@@ -156,6 +156,10 @@ def build_program(plan: NetPlan, style, header: str, printer=StPrinter, retain: 
         (bound if keeps_marking else local).append(
             iec.Variable("PN_REQ_LAST", iec.Array(((1, len(plan.pins)),), BOOL), None,
                          "each request pin's value at the FB's last call: TRUE holds its next request back"))
+    shared = [pin for pin in plan.pins if pin.requested]
+    if shared:
+        local.append(iec.Variable("PN_REQ_NOW", iec.Array(((1, len(shared)),), BOOL), None,
+                                  "a pin of several requests: one of them fired in this scan"))
     waiting = [pin for pin in plan.pins if pin.waiting]
     if waiting:
         (bound if keeps_marking else local).append(

@@ -126,7 +126,14 @@ def start_statements(plan: NetPlan, style, mapping: dict) -> list:
     return [Comment("0. first scan after a start (cold or warm): every edge memory takes its signal's value, "
                     "so a signal already TRUE is no event"),
             if_("NOT PN_STARTED", [Assign("PN_STARTED", TRUE), *style.load_marking(plan),
-                                   *settle_memories(plan, mapping)])]
+                                   *settle_memories(plan, mapping), *held_command_ends(plan, mapping)])]
+
+
+def held_command_ends(plan: NetPlan, mapping: dict) -> list:
+    """First scan: an execute command a warm start kept may have ended before the stop (a PLCopen FB
+    holds Done TRUE while Execute is TRUE), so its done, error and aborted outputs count as FALSE before."""
+    return [if_(pin.waiting, [Assign(f"PN_MEM[{mapping['_mem'][s]}]", FALSE) for s in pin.releases])
+            for pin in plan.pins if pin.waiting]
 
 
 def reset_statements(plan: NetPlan, style, mapping: dict) -> list:
@@ -250,8 +257,8 @@ def scan_statements(plan: NetPlan, style, mapping: dict, reset_while_running: bo
 
 def pin_value(plan: NetPlan, pin) -> str:
     """What the FB gets on a request pin in this scan: the pulse of its drivers' requests, or the
-    execute command held until its done or error."""
-    return pin.waiting or " OR ".join(plan.requests[t] for t in pin.drivers)
+    execute command held until its done, error or aborted."""
+    return pin.waiting or pin.requested or plan.requests[pin.drivers[0]]
 
 
 def service_call(plan: NetPlan, style, inst, tag):
@@ -262,13 +269,14 @@ def service_call(plan: NetPlan, style, inst, tag):
     for pin in inst.pins:
         falls = f"{pin.last} AND NOT {pin.waiting}" if pin.waiting else pin.last
         update += [if_(falls, style.mark(plan, pin.drivers)), Assign(pin.last, pin_value(plan, pin))]
+        update += [Assign(pin.requested, FALSE)] if pin.requested else []
     # a VAR_IN_OUT (an in_out binding) is passed at every call, as IEC 61131-3 requires
     call = Call(inst.name, [(pin.pin, pin.last) for pin in inst.pins] + list(inst.in_outs.items()), element=tag)
     if inst.call == "always" or not inst.requests:
         yield from update
         yield call
         return
-    terms = [term for pin in inst.pins for term in (pin.waiting or pin_value(plan, pin), pin.last)]
+    terms = [term for pin in inst.pins for term in (pin_value(plan, pin), pin.last)]
     if inst.running:
         terms.append(inst.running)
     yield if_(" OR ".join(dict.fromkeys(terms)), [*update, call])
@@ -279,14 +287,19 @@ def pin_free(plan: NetPlan, t: int) -> list:
     in this scan already (by an earlier driver, or an execute command)."""
     tests = []
     for pin in plan.pins_of.get(t, ()):
-        others = [plan.requests[d] for d in pin.drivers if d != t]
-        busy = [pin.last, *([pin.waiting] if pin.waiting else others)]
-        tests.append(f"NOT ({' OR '.join(busy)})" if len(busy) > 1 else f"NOT {busy[0]}")
+        taken = pin.waiting or pin.requested
+        tests.append(f"NOT ({pin.last} OR {taken})" if taken else f"NOT {pin.last}")
     return tests
 
 
+def pin_claims(plan: NetPlan, t: int) -> list:
+    """What a firing of t sets besides its request: its execute commands, and the pins it shares."""
+    return [Assign(pin.waiting or pin.requested, TRUE) for pin in plan.pins_of.get(t, ())
+            if pin.waiting or pin.requested]
+
+
 def _event_changes(plan: NetPlan, style, mapping: dict, chunk):
-    ends = {}  # source -> the execute commands its rising edge ends (their done or error)
+    ends = {}  # source -> the execute commands its rising edge ends (their done, error or aborted)
     for pin in plan.pins:
         for s in pin.releases:
             ends.setdefault(s, []).append(pin)
@@ -294,10 +307,12 @@ def _event_changes(plan: NetPlan, style, mapping: dict, chunk):
         src = plan.sources[s]
         mem = f"PN_MEM[{mapping['_mem'][s]}]"
         body = [Assign(mem, src.expr)]
-        for condition, targets in ((src.expr, plan.on_rise.get(s)), (f"NOT {src.expr}", plan.on_fall.get(s))):
-            if targets:  # the transitions this edge may fire or release
-                released = [Assign(pin.waiting, FALSE) for pin in ends.get(s, ())] if condition == src.expr else []
-                body.append(if_(condition, released + style.mark(plan, targets)))
+        rise, fall = plan.on_rise.get(s), plan.on_fall.get(s)  # the transitions an edge may fire or release
+        if rise:
+            ended = [Assign(pin.waiting, FALSE) for pin in ends.get(s, ())]
+            body.append(if_(src.expr, ended + style.mark(plan, rise)))
+        if fall:
+            body.append(if_(f"NOT {src.expr}", style.mark(plan, fall)))
         yield if_(f"{src.expr} <> {mem}", body)
 
 
@@ -360,8 +375,7 @@ def transition_statement(plan: NetPlan, style, t: int, phase: str, g: int, fired
         if t in plan.guard_source:
             cond = f"{plan.sources[plan.guard_source[t]].expr} AND {cond}"
         cond = " AND ".join([permission(plan), *pin_free(plan, t), cond])
-        holds = [Assign(pin.waiting, TRUE) for pin in plan.pins_of.get(t, ()) if pin.waiting]
-        body = [Assign(req, FALSE), if_(cond, fired(t, extra=[Assign(req, TRUE), *holds]))]
+        body = [Assign(req, FALSE), if_(cond, fired(t, extra=[Assign(req, TRUE), *pin_claims(plan, t)]))]
     return if_(cand, [Assign(cand, FALSE), *body], element=evaluate)
 
 

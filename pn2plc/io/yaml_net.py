@@ -42,6 +42,7 @@ from pn2plc.model import (
     parse_duration,
 )
 from pn2plc.model.constraint import parse_constraints_text
+from pn2plc.model.handshakes import STANDARD_FB_TYPES
 
 # Keys that belong to one transition kind only.
 _KIND_KEYS = {"guard": CONTROLLABLE, "request": CONTROLLABLE, "signal": UNCONTROLLABLE,
@@ -109,8 +110,13 @@ def with_type_settings(instances: dict, fb_types: dict) -> dict:
         if name.upper() in by_type:
             raise ModelError(f"'{by_type[name.upper()][0]}' and '{name}' are one FB type (IEC names ignore case)",
                              element=f"fb_types '{name}'")
+        if name.upper() in STANDARD_FB_TYPES and settings:
+            raise ModelError(f"a standard FB ({name}) takes no handshake (the program drives its pins by the "
+                             f"standard FBs' rule, see the README)", element=f"fb_types '{name}'")
         by_type[name.upper()] = (name, settings)
-    types = {spec["type"] for spec in instances.values() if isinstance(spec, dict) and isinstance(spec.get("type"), str)}
+    if not all(isinstance(spec, dict) and isinstance(spec.get("type"), str) for spec in instances.values()):
+        return instances  # an instance without its type: the generator's own error names it
+    types = {spec["type"] for spec in instances.values()}
     for upper, (name, _settings) in by_type.items():
         if upper not in {t.upper() for t in types}:
             raise ModelError(f"no instance has the FB type '{name}'{did_you_mean(name, sorted(types))}",
@@ -119,8 +125,7 @@ def with_type_settings(instances: dict, fb_types: dict) -> dict:
         return instances
     merged = {}
     for name, spec in instances.items():
-        shared = by_type.get(spec["type"].upper()) if isinstance(spec, dict) and isinstance(spec.get("type"), str) \
-            else None
+        shared = by_type.get(spec["type"].upper())
         merged[name] = {**spec, **{k: v for k, v in shared[1].items() if k not in spec}} if shared else spec
     return merged
 

@@ -10,8 +10,8 @@ stays TRUE:
 
 - ``pulse`` (default): for the scan its transition fires;
 - ``execute`` (PLCopen): from the firing until the rising edge of the FB's
-  ``done`` or ``error`` output (default ``Done`` and ``Error``), which the net
-  must listen to as rising events.
+  ``done``, ``error`` or ``aborted`` output (default ``Done``, ``Error`` and
+  ``CommandAborted``), which the net must listen to as rising events.
 
 ``busy`` names a BOOL output that says a command runs: RESET waits for it
 instead of ``NSERVICES``. The settings are keys of an instance, or of its FB
@@ -33,9 +33,12 @@ from pn2plc.model.net import CONTROLLABLE, RISING, UNCONTROLLABLE, PetriNet
 PULSE = "pulse"
 EXECUTE = "execute"
 HANDSHAKES = (PULSE, EXECUTE)
-HANDSHAKE_KEYS = ("handshake", "done", "error", "busy")
-PLCOPEN_PINS = {"done": "Done", "error": "Error", "busy": "Busy"}  # the defaults under execute
-NONE = "none"  # error: none / busy: none, the FB has no such output
+# the keys of an instance (or of its FB type under fb_types) that are the program's, not FB inputs
+HANDSHAKE_KEYS = ("handshake", "done", "error", "aborted", "busy")
+PROGRAM_KEYS = ("type", "call", *HANDSHAKE_KEYS)
+ENDS = ("done", "error", "aborted")  # the outputs whose rising edge ends an execute command
+PLCOPEN_PINS = {"done": "Done", "error": "Error", "aborted": "CommandAborted", "busy": "Busy"}  # under execute
+NONE = "none"  # error: none / aborted: none / busy: none, the FB has no such output
 
 # IEC 61131-3 standard FBs (their pins: pn2plc.codegen.standard_fbs): called every scan, a timer's
 # IN held by their own rule, so they take no handshake.
@@ -58,13 +61,25 @@ class RequestPin:
     def name(self) -> str:
         return f"{self.instance}.{self.pin}"
 
+    @property
+    def ends_text(self) -> str:
+        """``AX1.Done, AX1.Error or AX1.CommandAborted``: what ends an execute command, in words."""
+        *first, last = self.releases
+        return f"{', '.join(first)} or {last}" if first else last
+
 
 @dataclass(frozen=True)
 class InstanceHandshake:
     handshake: str
     done: str | None  # execute only
     error: str | None  # execute only; None: the FB has no error output
-    busy: str | None  # a BOOL output: a command runs (RESET waits); None: NSERVICES, if any
+    aborted: str | None  # execute only; None: no command of the FB is ever aborted
+    busy: str | None  # a BOOL output: a command runs (RESET waits); None: none (pulse: NSERVICES, if any)
+
+    @property
+    def ends(self) -> tuple:
+        """(key, output) of the outputs that end a command under execute."""
+        return tuple((key, pin) for key, pin in zip(ENDS, (self.done, self.error, self.aborted)) if pin)
 
 
 def is_standard(spec) -> bool:
@@ -81,30 +96,36 @@ def instance_handshake(name: str, spec) -> InstanceHandshake:
             raise ModelError(f"'{given[0]}': a standard FB ({spec['type']}) takes no handshake (the program "
                              f"drives its pins by the standard FBs' rule, see the README)", element=element,
                              key=(given[0],))
-        return InstanceHandshake(PULSE, None, None, None)
+        return InstanceHandshake(PULSE, None, None, None, None)
     handshake = spec.get("handshake", PULSE)
     if handshake not in HANDSHAKES:
         raise ModelError(f"handshake must be {' or '.join(HANDSHAKES)}, not {handshake!r}", element=element,
                          key=("handshake",))
     pins = {}
-    for key in ("done", "error", "busy"):
+    for key in (*ENDS, "busy"):
         if key not in spec:
             pins[key] = PLCOPEN_PINS[key] if handshake == EXECUTE else None
             continue
         value = spec[key]
-        if value == NONE and key != "done":
+        if value == NONE and key == "done":
+            raise ModelError("done cannot be none: a command ends when its done output rises", element=element,
+                             key=(key,))
+        if value == NONE:
             pins[key] = None
-        elif isinstance(value, str) and _IDENTIFIER.match(value):
+        elif isinstance(value, str) and _IDENTIFIER.match(value) and value.upper() != "NSERVICES":
             pins[key] = value
         else:
-            allowed = "an output of the FB" + ("" if key == "done" else " or none")
+            allowed = "a BOOL output of the FB" + ("" if key == "done" else " or none")
             raise ModelError(f"{key} must name {allowed}, not {value!r}", element=element, key=(key,))
-        if key in ("done", "error") and handshake != EXECUTE:
-            raise ModelError(f"'{key}' is the output that ends a command under handshake: execute; this "
+        if key in ENDS and handshake != EXECUTE:
+            raise ModelError(f"'{key}' is an output that ends a command under handshake: execute; this "
                              f"instance's handshake is {handshake}", element=element, key=(key,))
-    if pins["done"] is not None and pins["error"] is not None and pins["done"].upper() == pins["error"].upper():
-        raise ModelError("done and error name the same output", element=element, key=("error",))
-    return InstanceHandshake(handshake, pins["done"], pins["error"], pins["busy"])
+    named = [(key, pins[key]) for key in (*ENDS, "busy") if pins[key] is not None]
+    for i, (key, pin) in enumerate(named):
+        for other, other_pin in named[:i]:
+            if pin.upper() == other_pin.upper():
+                raise ModelError(f"{other} and {key} name the same output {pin}", element=element, key=(key,))
+    return InstanceHandshake(handshake, pins["done"], pins["error"], pins["aborted"], pins["busy"])
 
 
 def running_input(name: str, spec) -> str:
@@ -131,6 +152,10 @@ def request_pins(net: PetriNet) -> tuple[RequestPin, ...]:
             entry = found.setdefault((instance, pin.upper()), [pin, []])
             if i not in entry[1]:
                 entry[1].append(i)
+    for name, spec in instances.items():
+        if instance_handshake(name, spec).handshake == EXECUTE and not any(i == name for i, _p in found):
+            raise ModelError("handshake: execute, but no request drives this instance", element=f"instance '{name}'",
+                             key=("handshake",) if "handshake" in spec else ())
     pins = []
     for (instance, _upper), (pin, drivers) in found.items():
         hs = instance_handshake(instance, instances[instance])
@@ -146,17 +171,22 @@ def request_pins(net: PetriNet) -> tuple[RequestPin, ...]:
 
 
 def _releases(net: PetriNet, instance: str, hs: InstanceHandshake) -> tuple[str, ...]:
-    """The rising signals of ``instance``'s done and error outputs; each must have a listener, or the
-    command would end without the net knowing."""
+    """The rising signals of ``instance``'s done, error and aborted outputs; each must have a listener,
+    or the command would end without the net knowing."""
     found = []
-    for key, pin in (("done", hs.done), ("error", hs.error)):
-        if pin is None:
-            continue
+    requested = {t.upper().partition(".")[2] for u in net.transitions if u.kind == CONTROLLABLE for t in u.requests
+                 if t.partition(".")[0].upper() == instance.upper()}
+    for key, pin in hs.ends:
+        if pin.upper() in requested:
+            raise ModelError(f"{key} names {pin}, a request input of {instance}: it must name an output that ends "
+                             f"a command", element=f"instance '{instance}'",
+                             key=(key,) if key in _given(net, instance) else ("handshake",))
         heard = [t.input_signal for t in net.transitions if t.kind == UNCONTROLLABLE and t.edge == RISING
                  and _is_output(t.input_signal, instance, pin)]
         if not heard:
-            hint = " (an uncontrollable transition, e.g. into a fault place), or say error: none" \
-                if key == "error" else ""
+            hint = {"error": " (an uncontrollable transition, e.g. into a fault place), or say error: none",
+                    "aborted": " (a command aborted by another one on the same axis, or by a stop), or say "
+                               "aborted: none"}.get(key, "")
             raise ModelError(f"handshake: execute ends a command on the rising edge of {instance}.{pin}, but no "
                              f"rising transition listens to it: add one with event: {instance}.{pin}{hint}",
                              element=f"instance '{instance}'", key=(key,) if key in _given(net, instance) else
@@ -177,5 +207,5 @@ def _is_output(signal: str | None, instance: str, pin: str) -> bool:
     return owner.upper() == instance.upper() and output.upper() == pin.upper()
 
 
-__all__ = ["PULSE", "EXECUTE", "HANDSHAKES", "HANDSHAKE_KEYS", "STANDARD_FB_TYPES", "RequestPin",
+__all__ = ["PULSE", "EXECUTE", "HANDSHAKES", "HANDSHAKE_KEYS", "PROGRAM_KEYS", "ENDS", "STANDARD_FB_TYPES", "RequestPin",
            "InstanceHandshake", "instance_handshake", "request_pins", "running_input", "is_standard"]

@@ -14,6 +14,7 @@ from pathlib import Path
 from pn2plc import iec
 from pn2plc.errors import ModelError, Pn2plcError
 from pn2plc.resources import library_dir
+from pn2plc.model.handshakes import PROGRAM_KEYS
 from pn2plc.services.build import build_interface, build_pou
 from pn2plc.services.spec import FbSpec, load_spec, st_literal
 
@@ -214,7 +215,7 @@ def bind_instances(library: Library, instances: dict, *, file: str | None = None
         data = {v.name.upper(): v for v in library.data_inputs(spec)}
         assignments, dfb_instance = [], None
         for key, value in entry.items():
-            if key in ("type", "call"):  # 'call' is the coordination program's (event | always | never)
+            if key in PROGRAM_KEYS:  # the coordination program's (call, handshake ...), not the FB's
                 continue
             if spec.dfb is not None and key.upper() == spec.dfb.parameter.upper():
                 target = instances.get(value) if isinstance(value, str) else None

@@ -40,7 +40,7 @@ from pathlib import Path
 
 from pn2plc.errors import Pn2plcError
 from pn2plc.model import MONITOR
-from pn2plc.semantics import nservices_input
+from pn2plc.model.handshakes import running_input
 from pn2plc.sim.machine import Machine, PowerCut, PoweredOff, Restart
 from pn2plc.sim.project import emit_project, load_runtime_project
 
@@ -255,6 +255,7 @@ class _Books:
 
     def __init__(self, net, rt, mapping, machine, *, record_markings, record_inputs, record_trace):
         self.rt, self.machine = rt, machine
+        self.running_inputs = {inst: running_input(inst, net.instances.get(inst)) for inst in machine.running_paths}
         self.place_paths = [mapping["places"][p.name]["marking"] for p in net.places]
         self.request_paths = [mapping["transitions"][t.name]["request"] for t in net.transitions
                               if mapping["transitions"][t.name].get("kind") == "controllable"]
@@ -282,7 +283,7 @@ class _Books:
             rt = self.rt
             row = {name: bool(rt.read(path)) for name, (path, origin) in self.signal_paths.items()
                    if origin != "input"}
-            row.update({nservices_input(inst): rt.read(path) > 0 for inst, path in self.machine.running_paths.items()})
+            row.update({self.running_inputs[inst]: rt.read(path) > 0 for inst, path in self.machine.running_paths.items()})
             self._row = row
 
     def after_scan(self, end_ms: int, start: str, dt_scan: int, reset_taken: bool) -> None:

@@ -252,9 +252,10 @@ def _drives_reset(what) -> bool:
 
 
 def running_paths(mapping: dict) -> dict:
-    """FB instance -> the path of its NSERVICES output, for the instances that report running services
-    (mapping.json's ``instances``), the same ones the program's RESET asks."""
-    return {name: entry["nservices"] for name, entry in mapping["instances"].items() if "nservices" in entry}
+    """FB instance -> the path of its NSERVICES output or busy output, for the instances that report
+    running services or commands (mapping.json's ``instances``), the same ones the program's RESET asks."""
+    return {name: entry.get("nservices") or entry["busy"] for name, entry in mapping["instances"].items()
+            if "nservices" in entry or "busy" in entry}
 
 
 def describe(machine_summary: dict) -> list[str]:

@@ -11,6 +11,7 @@ execute hold the way an emitter bug would, and ``verify`` (random and exhaustive
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
@@ -47,6 +48,7 @@ transitions:
   - {name: START_MOVE, pre: {idle: 1}, post: {moving: 1}, request: AX1.Execute}
   - {name: MOVE_DONE, kind: uncontrollable, pre: {moving: 1}, post: {idle: 1}, event: AX1.Done}
   - {name: MOVE_FAILED, kind: uncontrollable, pre: {moving: 1}, post: {axis_fault: 1}, event: AX1.Error}
+  - {name: MOVE_ABORTED, kind: uncontrollable, pre: {moving: 1}, post: {idle: 1}, event: AX1.CommandAborted}
   - {name: CLEARED, kind: uncontrollable, pre: {axis_fault: 1}, post: {idle: 1}, signal: CLEAR}
 instances:
   AX1: {type: MC_MOVE, Position: 100.0}
@@ -197,7 +199,7 @@ def test_the_header_states_the_handshake_and_mapping_json_names_the_pins():
     assert "VAR_OUTPUT Busy : BOOL - busy: TRUE while a command runs" in text
     assert project.mapping["pins"]["AX1.Execute"] == {
         "instance": "AX1", "pin": "Execute", "last": "PN_REQ_LAST[1]", "waiting": "PN_EXECUTE[1]",
-        "drivers": ["START_MOVE"], "releases": ["AX1.Done", "AX1.Error"]}
+        "drivers": ["START_MOVE"], "releases": ["AX1.Done", "AX1.Error", "AX1.CommandAborted"]}
     assert project.mapping["instances"]["AX1"]["handshake"] == EXECUTE
     assert project.mapping["instances"]["AX1"]["busy"] == "AX1.Busy"
     assert "nservices" not in project.mapping["instances"]["AX1"]
@@ -251,11 +253,21 @@ def test_an_edge_detecting_fb_misses_a_request_of_the_merged_program(tmp_path):
     (("  - {name: MOVE_FAILED", "  - {name: MOVE_FAILED, edge: level"), "no rising transition listens to it: "
                                                                         "add one with event: AX1.Error"),
     (("{handshake: execute}", "{handshake: execute, error: Done}"), "done and error name the same output"),
-    (("{handshake: execute}", "{handshake: pulse, done: Done}"), "'done' is the output that ends a command"),
-    (("{handshake: execute}", "{handshake: execute, busy: 'in motion'}"), "busy must name an output of the FB or none"),
+    (("{handshake: execute}", "{handshake: pulse, done: Done}"), "'done' is an output that ends a command"),
+    (("{handshake: execute}", "{handshake: execute, busy: 'in motion'}"), "busy must name a BOOL output of the FB or none"),
     (("request: AX1.Execute}", "request: [AX1.Execute, AX1.Abort]}"), "a command FB takes its commands on one input"),
     (("AX1: {type: MC_MOVE, Position: 100.0}", "AX1: {type: MC_MOVE, Position: 100.0}\n  T1: {type: TON, handshake: pulse}"),
      "a standard FB (TON) takes no handshake"),
+    (("AX1: {type: MC_MOVE, Position: 100.0}", "AX1: {type: MC_MOVE, Position: 100.0}\n  AX2: {type: MC_MOVE}"),
+     "handshake: execute, but no request drives this instance"),
+    (("  mc_move: {handshake: execute}", "  mc_move: {handshake: execute}\n  ton: {handshake: pulse}"),
+     "fb_types 'ton': a standard FB (ton) takes no handshake"),
+    (("{handshake: execute}", "{handshake: execute, done: none}"), "done cannot be none"),
+    (("{handshake: execute}", "{handshake: execute, busy: NSERVICES}"), "busy must name a BOOL output"),
+    (("{handshake: execute}", "{handshake: execute, busy: Done}"), "done and busy name the same output Done"),
+    (("{handshake: execute}", "{handshake: execute, done: Execute}"), "done names Execute, a request input of AX1"),
+    (("  - {name: MOVE_ABORTED", "  - {name: MOVE_ABORTED, edge: level"),
+     "add one with event: AX1.CommandAborted (a command aborted by another one"),
 ])
 def test_a_bad_handshake_is_a_located_error(change, message, tmp_path):
     old, new = change
@@ -291,8 +303,20 @@ def test_check_lists_the_request_pins_with_their_handshakes(tmp_path):
     path.write_text(AXIS, encoding="utf-8")
     done = subprocess.run([sys.executable, "-m", "pn2plc", "check", str(path)], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
-    assert "request pin  AX1.Execute: handshake execute, held until AX1.Done or AX1.Error rises (requested by " \
-           "START_MOVE)" in done.stdout
+    assert "request pin  AX1.Execute: handshake execute, held until AX1.Done, AX1.Error or AX1.CommandAborted " \
+           "rises (requested by START_MOVE)" in done.stdout
+
+
+def test_a_shipped_fb_type_takes_the_handshake_keys_and_its_pins_are_checked(tmp_path):
+    from pn2plc.io import load_net
+
+    silos = (Path(__file__).resolve().parents[2] / "examples" / "silos" / "net.yaml").read_text(encoding="utf-8")
+    path = tmp_path / "net.yaml"
+    path.write_text(silos + "fb_types:\n  FILLING: {handshake: pulse}\n", encoding="utf-8")
+    assert {pin.handshake for pin in request_pins(load_net(str(path)))} == {"pulse"}
+    path.write_text(silos + "fb_types:\n  FILLING: {busy: Busy}\n", encoding="utf-8")
+    with pytest.raises(Pn2plcError, match=r"busy 'Busy': the shipped FB type FILLING has no output 'Busy'"):
+        generate(load_net(str(path)), target="st")
 
 
 def test_an_instance_key_wins_over_its_fb_type():
@@ -303,3 +327,106 @@ def test_an_instance_key_wins_over_its_fb_type():
     with pytest.raises(ModelError):
         request_pins(parse_net_yaml(AXIS.replace("  - {name: MOVE_FAILED", "  - {name: MOVE_FAILED, edge: level")))
 
+
+
+# --- a PLCopen-like command FB in closed loop ------------------------------------------------------
+
+PLCOPEN_MOVE = b"""FUNCTION_BLOCK MC_MOVE
+VAR_INPUT
+    Execute : BOOL;
+    POSITION : LREAL;
+    STOP_NOW : BOOL; (* the test's stop: aborts the running command *)
+END_VAR
+VAR_OUTPUT
+    Done : BOOL;
+    Busy : BOOL;
+    Error : BOOL;
+    CommandAborted : BOOL;
+    STARTED : DINT; (* commands taken: rising edges of Execute *)
+END_VAR
+VAR
+    LastExecute : BOOL;
+    Left : DINT;
+END_VAR
+(* PLCopen: a rising Execute starts a command; Done, Error and CommandAborted stay TRUE while
+   Execute is TRUE and are cleared when it falls *)
+IF Execute AND NOT LastExecute THEN
+    STARTED := STARTED + 1;
+    Busy := TRUE;
+    Done := FALSE;
+    Error := FALSE;
+    CommandAborted := FALSE;
+    Left := 3;
+ELSIF NOT Execute THEN
+    Done := FALSE;
+    Error := FALSE;
+    CommandAborted := FALSE;
+END_IF;
+IF Busy THEN
+    IF STOP_NOW THEN
+        Busy := FALSE;
+        CommandAborted := TRUE;
+    ELSE
+        Left := Left - 1;
+        IF Left <= 0 THEN
+            Busy := FALSE;
+            Done := TRUE;
+        END_IF;
+    END_IF;
+END_IF;
+LastExecute := Execute;
+END_FUNCTION_BLOCK
+"""
+
+
+class Axis:
+    """The generated axis program with the PLCopen-like FB, in the embedded runtime."""
+
+    def __init__(self, style: str):
+        from tests.codegen.codegen_harness import load_generated
+
+        self.project = generate(parse_net_yaml(AXIS), target="st", style=style)
+        self.rt = load_generated(self.project, {"MC_MOVE.st": PLCOPEN_MOVE})
+        self.mapping = self.project.mapping
+        self.requests = 0
+
+    def scan(self, **inputs):
+        self.rt.scan(inputs)
+        self.requests += bool(self.rt.read(self.mapping["transitions"]["START_MOVE"]["request"]))
+
+    def marking(self) -> tuple:
+        return tuple(self.rt.read(self.mapping["places"][p]["marking"]) for p in ("idle", "moving", "axis_fault"))
+
+
+@pytest.mark.parametrize("style", ["flat", "oop"])
+def test_a_plcopen_fb_takes_every_command_and_an_aborted_one_ends_it(style):
+    axis = Axis(style)
+    for _ in range(30):
+        axis.scan()
+    assert axis.requests >= 5 and axis.rt.read("AX1.STARTED") == axis.requests
+    while not axis.rt.read("AX1.Busy"):
+        axis.scan()
+    axis.rt.write("AX1.STOP_NOW", True)  # a stop aborts the move: neither Done nor Error
+    axis.scan()
+    axis.rt.write("AX1.STOP_NOW", False)
+    started = axis.rt.read("AX1.STARTED")
+    for _ in range(10):
+        axis.scan()
+    assert axis.rt.read("AX1.STARTED") > started and axis.rt.read("FAULT_COUNT") == 0
+
+
+@pytest.mark.parametrize("style", ["flat", "oop"])
+def test_a_move_that_ended_just_before_a_power_cut_completes_after_the_warm_start(style):
+    """The FB finished at the last call before the cut: Done is TRUE (held, since Execute is) and
+    the program never read it. After the warm start the command still waits; its Done ends it."""
+    axis = Axis(style)
+    axis.scan()
+    while not axis.rt.read("AX1.Done"):
+        axis.scan()
+    assert axis.marking() == (0, 1, 0)
+    axis.rt.restart("warm")
+    started = axis.rt.read("AX1.STARTED")
+    for _ in range(10):
+        axis.scan()
+    assert axis.rt.read("AX1.STARTED") > started, "the axis is stuck: its command never ended"
+    assert axis.rt.read("FAULT_COUNT") == 0

@@ -113,10 +113,12 @@ def test_first_event_is_the_earliest_crossing_of_all(first, second):
     mode = LinearMode(name="m", A=A, b=b)
     hit = first_event(mode, x0, [threshold, other], HORIZON)
     starts = [th for th in (threshold, other) if th.holds(x0)]
-    if starts:
-        assert hit == (0.0, tuple(th.name for th in starts))
-        return
     firsts = {th.name: crossings(mode, x0, th, HORIZON)[:1] for th in (threshold, other)}
+    if starts:
+        # those true at 0, and those becoming true within the time tolerance of 0 (named with them)
+        assert hit[0] == 0.0 and {th.name for th in starts} <= set(hit[1])
+        assert all(firsts[name] and firsts[name][0] < 1e-9 for name in set(hit[1]) - {th.name for th in starts})
+        return
     times = [ts[0] for ts in firsts.values() if ts]
     if not times:
         assert hit is None

@@ -20,7 +20,8 @@ from pn2plc.codegen.names import Namer, comment_text, is_valid_identifier, sanit
 from pn2plc.codegen.standard_fbs import StandardFb, standard_fb
 from pn2plc.errors import ModelError
 from pn2plc.model import CONTROLLABLE, MONITOR, RISING, TIMED, UNCONTROLLABLE, did_you_mean, format_duration
-from pn2plc.model.handshakes import EXECUTE, HANDSHAKE_KEYS, PULSE, instance_handshake, request_pins
+from pn2plc.model import handshakes
+from pn2plc.model.handshakes import EXECUTE, HANDSHAKE_KEYS, PULSE, instance_handshake
 
 INT_MAX = 32767
 DINT_MAX = 2147483647
@@ -107,7 +108,7 @@ class InstancePlan:
 class PinPlan:
     """A separated request pin (SEMANTICS.md, request handshakes): ``PN_REQ_LAST[index]`` is its
     value at the FB's last call, ``PN_EXECUTE[held]`` (execute only) the command waiting for its
-    done or error."""
+    done, error or aborted."""
 
     index: int
     original: str  # INSTANCE.PIN as the net names it
@@ -590,7 +591,8 @@ def plan_net(net, bounds=None, library=None, target=None) -> NetPlan:
         request_is_output=request_is_output, request_pins=request_pins, fault_index=fault_index,
         instances=instances, marking_type=mtype, marking_limit=limit, overflow_guard=guard, phases=phases,
         group_of=group_of, consumers=consumers, timer_index=timer_index, on_rise=on_rise, on_fall=on_fall,
-        hold_count=hold_count, pins=pin_plans, pins_of=driven_pins, namer=namer, watch=watch_names(net, namer, scope_names, fault_index),
+        hold_count=hold_count, pins=pin_plans, pins_of=driven_pins, namer=namer,
+        watch=watch_names(net, namer, scope_names, fault_index),
         pointers_in_body=not target.pointer_initialisers,
         pointer_type=target.pointer_type, scalar_timers=target.scalar_timers(), switched=frozenset(p for p in range(len(net.places)) if is_switched(net, p)),
         shared_events=shared_events, shared_event_of={t: s for s, (_k, ts) in shared_events.items() for t in ts})
@@ -601,7 +603,7 @@ def _pin_plans(net, instances, inst_names: dict, fb_pins: dict, source_index: di
     (``fb_pins``: instance -> its FbPins, for the pins as the target spells them)."""
     by_name = {inst.original: inst for inst in instances}
     plans, of_transition, held, now = [], {}, 0, 0
-    for k, pin in enumerate(request_pins(net), start=1):
+    for k, pin in enumerate(handshakes.request_pins(net), start=1):
         execute = pin.handshake == EXECUTE
         held += execute
         shared = not execute and len(pin.drivers) > 1

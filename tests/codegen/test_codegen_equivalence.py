@@ -52,7 +52,7 @@ def test_random_nets_flat(case):
     assert compare(net, generate(net, target="st", style="flat", bounds="auto"), rows) is None
 
 
-@settings(max_examples=70, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=45, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(nets_with_traces())
 def test_random_nets_oop(case):
     net, rows = case

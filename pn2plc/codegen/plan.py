@@ -132,6 +132,11 @@ class PinPlan:
         """Pulse with several drivers: TRUE once one of them fired in this scan (ended at the call)."""
         return f"PN_REQ_NOW[{self.now}]" if self.now else None
 
+    @property
+    def taken(self) -> str | None:
+        """The BOOL a firing sets so that no other request of this scan takes the pin (None: one driver)."""
+        return self.waiting or self.requested
+
 
 @dataclass(frozen=True)
 class WatchNames:
@@ -198,6 +203,15 @@ class NetPlan:
     # pass order); one edge is one event, which the first enabled listener takes
     shared_events: dict = field(default_factory=dict)
     shared_event_of: dict = field(default_factory=dict)  # rising listener -> its source in shared_events
+
+    @cached_property
+    def ends_of_source(self) -> dict:
+        """Source index -> the execute pins its rising edge ends (their done, error or aborted)."""
+        ends: dict = {}
+        for pin in self.pins:
+            for s in pin.releases:
+                ends.setdefault(s, []).append(pin)
+        return ends
 
     @cached_property
     def can_fault(self) -> bool:

@@ -287,29 +287,23 @@ def pin_free(plan: NetPlan, t: int) -> list:
     in this scan already (by an earlier driver, or an execute command)."""
     tests = []
     for pin in plan.pins_of.get(t, ()):
-        taken = pin.waiting or pin.requested
-        tests.append(f"NOT ({pin.last} OR {taken})" if taken else f"NOT {pin.last}")
+        tests.append(f"NOT ({pin.last} OR {pin.taken})" if pin.taken else f"NOT {pin.last}")
     return tests
 
 
 def pin_claims(plan: NetPlan, t: int) -> list:
     """What a firing of t sets besides its request: its execute commands, and the pins it shares."""
-    return [Assign(pin.waiting or pin.requested, TRUE) for pin in plan.pins_of.get(t, ())
-            if pin.waiting or pin.requested]
+    return [Assign(pin.taken, TRUE) for pin in plan.pins_of.get(t, ()) if pin.taken]
 
 
 def _event_changes(plan: NetPlan, style, mapping: dict, chunk):
-    ends = {}  # source -> the execute commands its rising edge ends (their done, error or aborted)
-    for pin in plan.pins:
-        for s in pin.releases:
-            ends.setdefault(s, []).append(pin)
     for s in chunk:
         src = plan.sources[s]
         mem = f"PN_MEM[{mapping['_mem'][s]}]"
         body = [Assign(mem, src.expr)]
         rise, fall = plan.on_rise.get(s), plan.on_fall.get(s)  # the transitions an edge may fire or release
         if rise:
-            ended = [Assign(pin.waiting, FALSE) for pin in ends.get(s, ())]
+            ended = [Assign(pin.waiting, FALSE) for pin in plan.ends_of_source.get(s, ())]
             body.append(if_(src.expr, ended + style.mark(plan, rise)))
         if fall:
             body.append(if_(f"NOT {src.expr}", style.mark(plan, fall)))

@@ -28,7 +28,7 @@ from typing import Mapping, Sequence
 from pn2plc.errors import Pn2plcError
 from pn2plc.model.handshakes import running_input
 from pn2plc.semantics import DEFAULT_RETAIN, ReferenceEngine, ScanRecord, nservices_input, running_inputs
-from pn2plc.trace import DT, RESTART, TraceColumns, default_value, scan_row
+from pn2plc.trace import DT, RESTART, TraceColumns, default_value
 
 
 
@@ -674,6 +674,55 @@ def exhaustive_combinations(names: Sequence[str]):
     return (values for values in combinations if values[reset] or not values[running])
 
 
+@dataclass(frozen=True)
+class ExhaustiveInputs:
+    """The input rows verify_exhaustive applies: ``names`` are its dimensions (exhaustive_dimensions),
+    ``running`` the inputs its "a service runs" dimension sets, ``held`` the levels a state keeps
+    between events (guards, switches, level conditions, ENABLE)."""
+
+    names: tuple[str, ...]
+    running: tuple[str, ...]
+    held: frozenset[str]
+
+    @classmethod
+    def of(cls, net, engine=None) -> "ExhaustiveInputs":
+        running = _running_inputs(engine, net)
+        return cls(tuple(exhaustive_dimensions(net, running)), tuple(running),
+                   frozenset(held_inputs(net)) | {"ENABLE"})
+
+    def combinations(self):
+        return exhaustive_combinations(self.names)
+
+    def row(self, values) -> dict:
+        """The scan's inputs for one combination's values."""
+        row = dict(zip(self.names, values))
+        busy = row.pop(RUNNING, False)
+        row.update(dict.fromkeys(self.running, busy))
+        return row
+
+    def settle(self, row) -> dict:
+        """The quiet scan after ``row``: events FALSE, levels kept."""
+        return {**{n: (row[n] if n in self.held else False) for n in self.names if n != RUNNING},
+                **dict.fromkeys(self.running, False)}
+
+    def quiet(self) -> dict:
+        return self.settle({**dict.fromkeys(self.names, False), "ENABLE": True})
+
+    def first_scan_row(self, levels, kind) -> dict:
+        """After a restart: every event, RESET, ACK and service TRUE, the levels as they were."""
+        return {**{n: True for n in self.names if n != RUNNING}, **dict.fromkeys(self.running, True),
+                **{n: levels[n] for n in self.held}, RESTART: kind}
+
+    def levels(self, row) -> tuple:
+        """The held levels of ``row``, in dimension order: part of a state's key."""
+        return tuple(row[n] for n in self.names if n in self.held)
+
+
+def exhaustive_key(engine: ReferenceEngine, inputs: ExhaustiveInputs, levels) -> tuple:
+    """A state of the exhaustive search: the reference engine's, and the levels it was reached with."""
+    return _reference_key(engine), inputs.levels(levels)
+
+
 def combination_count(names: Sequence[str]) -> int:
     return 2 ** len(names) * 3 // 4 if RUNNING in names else 2 ** len(names)
 
@@ -720,9 +769,8 @@ def verify_exhaustive(net, options: Options = Options(), max_states: int = 10_00
     start = time.perf_counter()
     result = VerifyResult("exhaustive", options)
     emitted = (engine_factory or (lambda: EmittedEngine(net, options)))()
-    running = _running_inputs(emitted, net)
-    names = exhaustive_dimensions(net, running)
-    held = set(held_inputs(net)) | {"ENABLE"}
+    exhaustive = ExhaustiveInputs.of(net, emitted)
+    names, held = exhaustive.names, exhaustive.held
     combos = combination_count(names)
     result.combinations = combinations_text(names)
     restarts = ("warm", "cold") if getattr(emitted, "can_restart", True) else ()
@@ -732,23 +780,10 @@ def verify_exhaustive(net, options: Options = Options(), max_states: int = 10_00
     ref = options.reference(net)
     emitted_bytes = getattr(emitted, "snapshot_bytes", _deep_size)
 
-    def row_of(values) -> dict:
-        row = dict(zip(names, values))
-        busy = row.pop(RUNNING, False)
-        row.update(dict.fromkeys(running, busy))
-        return row
-
-    def settle(row):
-        return {**{n: (row[n] if n in held else False) for n in names if n != RUNNING},
-                **dict.fromkeys(running, False)}
-
-    def first_scan_row(levels, kind):
-        """After a restart: every event, RESET, ACK and service TRUE, the levels as they were."""
-        return {**{n: True for n in names if n != RUNNING}, **dict.fromkeys(running, True),
-                **{n: levels[n] for n in held}, RESTART: kind}
+    row_of, settle, first_scan_row = exhaustive.row, exhaustive.settle, exhaustive.first_scan_row
 
     def key(engine, levels):
-        return _reference_key(engine), tuple(levels[n] for n in names if n in held)
+        return exhaustive_key(engine, exhaustive, levels)
 
     # The way to a state is a chain of nodes (parent, step): a step is the input values of a
     # combination (three scans: the events, held, released) or a restart (its kind and the levels
@@ -782,7 +817,7 @@ def verify_exhaustive(net, options: Options = Options(), max_states: int = 10_00
         result.seconds = time.perf_counter() - start
         return result
 
-    quiet = settle({**dict.fromkeys(names, False), "ENABLE": True})
+    quiet = exhaustive.quiet()
     result.divergence = check(quiet, None, [])  # scan 0 fires what the initial marking enables
     if result.divergence is not None:
         return finish()
@@ -822,12 +857,12 @@ def verify_exhaustive(net, options: Options = Options(), max_states: int = 10_00
                 raise _SearchLimit(f"the case limit of {max_cases:,} was reached", "use the random check")
             result.states += 1
             expanding = True
-            combinations = exhaustive_combinations(names)
+            combinations = exhaustive.combinations()
             while slice_ := list(itertools.islice(combinations, chunk)):
-                rows = [row_of(values) for values in slice_]
+                slice_rows = [row_of(values) for values in slice_]
                 # the events, held (no new edge), released
-                ran = expand(emitted_state, [(row, row, settle(row)) for row in rows]) if expand else None
-                for k, (values, row) in enumerate(zip(slice_, rows)):
+                ran = expand(emitted_state, [(row, row, settle(row)) for row in slice_rows]) if expand else None
+                for k, (values, row) in enumerate(zip(slice_, slice_rows)):
                     after = settle(row)
                     ref.set_state(ref_state)
                     if ran is None:

@@ -156,7 +156,6 @@ def run_build(args) -> int:
 
 
 def run_export(args) -> int:
-    from pn2plc.atomic import write_text
     from pn2plc.cell.export import block_picture_net, coloured_json, merged_picture_net
     from pn2plc.errors import Pn2plcError
     from pn2plc.export.dot import net_to_dot, svg_bytes

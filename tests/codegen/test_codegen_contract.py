@@ -17,7 +17,7 @@ from pn2plc.codegen import generate
 from pn2plc.errors import Pn2plcError
 from pn2plc.model import PetriNet, Place, Transition
 from pn2plc.st import load_project
-from tests.codegen.contract_program import FORMS, RESTART, Program, reference_states, run_both
+from tests.codegen.contract_program import FORMS, RESTART, Program, run_both
 
 
 def spindle_net(on_fault: str = "hold") -> PetriNet:

@@ -21,7 +21,7 @@ from pn2plc.analysis.reachability import explore
 from pn2plc.io.yaml_net import parse_net_yaml
 from pn2plc.sim.closed_loop import supervise
 from pn2plc.sim.warehouse_layout import Layout, Node, load_layout
-from pn2plc.sim.warehouse_net import coordination_net, net_text
+from pn2plc.sim.warehouse_net import net_text
 
 from tests.warehouse.test_warehouse_example import EXAMPLE, NET
 

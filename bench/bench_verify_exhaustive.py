@@ -7,13 +7,13 @@ the net's inputs and the control inputs ENABLE, RESET, ACK and "a service
 runs", and a warm and a cold restart from each) on the flat style in the
 embedded runtime and prints the states, the cases and the time, beside the
 figure without the control inputs and restarts (13 inputs: 94 states x 8,192
-combinations x 3 scans + 1 = 2,310,145 cases). ``--count-only`` runs the same
-search with the reference engine alone (the emitted side answers each scan with
-the reference engine's own record): it counts the states and cases of the whole
-search in a fraction of the time, and proves nothing. With ``--jobs N`` (N > 1)
-the count expands each level of the search in N processes (the reached states
-do not depend on the order they are reached in: the state key leaves out only
-what no successor's key depends on).
+combinations x 3 scans + 1 = 2,310,145 cases). ``--count-only`` makes the same
+search with the reference engine alone, level by level in ``--jobs`` processes
+(default 2), and prints its states and cases: a fraction of the time, and it
+proves nothing. The reached states do not depend on the order the search
+reaches them in (the state key leaves out only what no successor's key depends
+on), so the count is verify_exhaustive's (tests/test_bench_count.py compares
+them).
 """
 
 from __future__ import annotations
@@ -27,48 +27,18 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from pn2plc.equivalence import ExhaustiveInputs, Options, exhaustive_key, verify_exhaustive  # noqa: E402
+from pn2plc.analysis.budget import BudgetExceeded, MemoryBudget  # noqa: E402
+from pn2plc.equivalence import (ExhaustiveInputs, Options, _deep_size, combination_count,  # noqa: E402
+                                exhaustive_key, verify_exhaustive)
 from pn2plc.io import load_net  # noqa: E402
 from pn2plc.supervisor import synthesize  # noqa: E402
 
 
-class CountingOptions(Options):
-    """Options whose reference engine is one shared instance, so the mirror can read its records."""
-
-    def reference(self, net):
-        return self.shared  # set by mirror_factory
+class StateLimit(Exception):
+    """The count reached its ``max_states``."""
 
 
-def mirror_factory(net, options: CountingOptions):
-    """An emitted side that answers every scan with the reference engine's record of it (the search
-    scans the reference engine first), so nothing runs twice; its own state is empty."""
-    reference = Options.reference(options, net)
-    scan = reference.scan
-    last = []
-
-    def recording_scan(inputs, dt_ms=None):
-        last[:] = [scan(inputs, dt_ms)]
-        return last[0]
-
-    reference.scan = recording_scan
-    object.__setattr__(options, "shared", reference)
-
-    class Mirror:
-        def scan(self, inputs, dt_ms=None):
-            return last[0]
-
-        def snapshot(self):
-            return None
-
-        def restore(self, state):
-            pass
-
-        def restart(self, kind):
-            pass
-
-    return Mirror
-
-
+RESTARTS = ("warm", "cold")
 _worker = {}  # per process: the net's reference engine and its exhaustive inputs
 
 
@@ -94,7 +64,7 @@ def _successors(pending):
         for scan in (row, row, after):  # the events, held (no new edge), released
             engine.scan(scan)
         reached(after)
-    for kind in ("warm", "cold"):
+    for kind in RESTARTS:
         engine.set_state(state)
         engine.restart(kind)
         first = inputs.first_scan_row(levels, kind)
@@ -105,8 +75,12 @@ def _successors(pending):
     return found
 
 
-def count_in_parallel(net, options, jobs: int, max_states: int) -> tuple[int, int, bool]:
-    """(states, cases, complete) of verify_exhaustive's search, level by level in ``jobs`` processes."""
+def count_states(net, options, jobs: int = 1, max_states: int = 100_000, budget=None,
+                 progress=None) -> tuple[int, int, str | None]:
+    """(states, cases, why incomplete or None) of verify_exhaustive's search, level by level in
+    ``jobs`` processes. ``budget`` (a MemoryBudget, default 2 GiB) is charged for every reached state
+    (its key and saved state); ``progress`` (a text stream) hears each level's totals."""
+    budget = MemoryBudget() if budget is None else budget
     _start_worker(net, options)
     engine, inputs = _worker["engine"], _worker["inputs"]
     quiet = inputs.quiet()
@@ -114,44 +88,51 @@ def count_in_parallel(net, options, jobs: int, max_states: int) -> tuple[int, in
     seen = {exhaustive_key(engine, inputs, quiet)}
     frontier = [(engine.state(), quiet)]
     states = 0
-    per_state = sum(1 for _ in inputs.combinations()) * 3 + 4
-    with multiprocessing.get_context("fork").Pool(jobs, _start_worker, (net, options)) as pool:
+    per_state = combination_count(inputs.names) * 3 + len(RESTARTS) * 2  # as verify_exhaustive counts
+    incomplete = None
+    pool = multiprocessing.get_context("fork").Pool(jobs, _start_worker, (net, options)) if jobs > 1 else None
+    try:
         while frontier:
             following = []
-            for found in pool.imap_unordered(_successors, frontier):
+            for found in (pool.imap_unordered(_successors, frontier) if pool else map(_successors, frontier)):
                 for key, pending in found.items():
-                    if key not in seen and len(seen) < max_states:
-                        seen.add(key)
-                        following.append(pending)
+                    if key in seen:
+                        continue
+                    if len(seen) >= max_states:
+                        raise StateLimit(f"the state limit of {max_states:,} was reached")
+                    budget.charge(_deep_size((key, pending)), "reached states")
+                    seen.add(key)
+                    following.append(pending)
             states += len(frontier)
-            print(f"  {states:,} states tried, {len(seen):,} reached", file=sys.stderr, flush=True)
+            if progress is not None:
+                print(f"  {states:,} states tried, {len(seen):,} reached", file=progress, flush=True)
             frontier = following
-    return states, 1 + states * per_state, len(seen) < max_states
+    except (BudgetExceeded, StateLimit) as stop:
+        incomplete = str(stop)
+    finally:
+        if pool is not None:
+            pool.terminate()
+    return states, 1 + states * per_state, incomplete
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--max-states", type=int, default=100_000)
     parser.add_argument("--count-only", action="store_true")
-    parser.add_argument("--jobs", type=int, default=1, help="with --count-only: processes")
+    parser.add_argument("--jobs", type=int, default=2, help="with --count-only: processes")
     args = parser.parse_args()
     net = synthesize(load_net(str(ROOT / "examples" / "silos" / "net.yaml")))
-    if args.count_only and args.jobs > 1:
-        start = time.perf_counter()
-        states, cases, complete = count_in_parallel(net, Options(target="st", style="flat"), args.jobs,
-                                                    args.max_states)
+    options = Options(target="st", style="flat")
+    start = time.perf_counter()
+    if args.count_only:
+        states, cases, incomplete = count_states(net, options, args.jobs, args.max_states, progress=sys.stderr)
         print(f"silos (reference engine alone, counting, {args.jobs} processes): {states:,} states, "
-              f"{cases:,} cases{'' if complete else ' (incomplete: the state limit was reached)'}, "
+              f"{cases:,} cases, {'complete' if incomplete is None else 'INCOMPLETE: ' + incomplete}, "
               f"{time.perf_counter() - start:,.0f} s")
         return
-    options = (CountingOptions if args.count_only else Options)(target="st", style="flat")
-    factory = mirror_factory(net, options) if args.count_only else None
-    start = time.perf_counter()
-    result = verify_exhaustive(net, options, max_states=args.max_states, max_cases=10 ** 12,
-                               engine_factory=factory)
+    result = verify_exhaustive(net, options, max_states=args.max_states, max_cases=10 ** 12)
     seconds = time.perf_counter() - start
-    side = "reference engine alone, counting" if args.count_only else "flat style, embedded runtime"
-    print(f"silos ({side}): {result.states:,} states x {result.combinations} input combinations, "
+    print(f"silos (flat style, embedded runtime): {result.states:,} states x {result.combinations} input combinations, "
           f"{result.restart_coverage()}: {result.cases:,} cases, "
           f"{'no divergence' if result.passed else 'DIVERGES'}, {seconds:,.0f} s "
           f"({result.cases / seconds:,.0f} cases/s)")

@@ -372,6 +372,7 @@ class Compiler(StatementsMixin, ExpressionsMixin, CallsMixin):
                         codes.append(self.default_code(t.elem, ctx))
                         continue
                     c, vt = self.expr(v, ctx)
+                    self.check_constant_fits(v, t.elem, ctx)
                     codes.append(self.convert(c, vt, t.elem, ctx))
                 if not ctx.pre:
                     rest = t.count - len(codes)
@@ -430,6 +431,7 @@ class Compiler(StatementsMixin, ExpressionsMixin, CallsMixin):
             self.emit(ind, lv.set(f"_copy_value({self.convert(code, vt, t, ctx)})"), ctx)
             return
         code, vt = self.expr(init, ctx)
+        self.check_constant_fits(init, t, ctx)
         if vt.kind == "opaque":
             # a library constant: unknown until used; using the variable is what faults
             ctx.pre = []

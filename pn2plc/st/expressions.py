@@ -38,6 +38,18 @@ class ExpressionsMixin:
             if src.kind != "array" or src.count != dst.count:
                 raise ctx.err(f"cannot assign {src.name} to {dst.name}")
 
+    def check_constant_fits(self, node, dst, ctx):
+        """An untyped integer literal (the parser folds a leading minus into it) stored as a whole
+        into ``dst`` must be one of dst's values, as IEC 61131-3 and matiec require; a literal
+        inside an expression takes its type from the operation and is not checked here."""
+        if isinstance(node, A.Lit) and node.kind == "int" and node.type is None:
+            self._check_in_range(node.value, dst, ctx, node.pos)
+
+    def _check_in_range(self, value, t, ctx, pos):
+        bounds = T.constant_range(t)
+        if bounds is not None and not bounds[0] <= value <= bounds[1]:
+            raise ctx.err(f"{value} is out of range for {t.name} ({bounds[0]}..{bounds[1]})", pos)
+
     def convert(self, code, src, dst, ctx):
         """Code for the value ``code`` (of type src) stored into a variable of type dst."""
         if dst is T.REAL and src.kind != "opaque" and not (src is T.REAL and _is_simple(code)):
@@ -468,6 +480,7 @@ class ExpressionsMixin:
                     return repr(float(e.value)), t
                 if t.kind == "enum":
                     return str(e.value), t
+                self._check_in_range(e.value, t, ctx, e.pos)
                 return repr(t.wrap(e.value) if t.kind == "int" else e.value), t
             return repr(e.value), T.ANY_INT
         if k == "real":

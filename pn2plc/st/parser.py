@@ -757,7 +757,9 @@ class Parser:
         if self.at("-", "+"):
             self.i += 1
             operand = self.parse_unary()
-            if t.value == "-" and isinstance(operand, A.Lit) and operand.kind in ("int", "real", "time"):
+            # -5 is one literal; -INT#5 negates the typed literal INT#5 (so -INT#32768 is out of range)
+            if t.value == "-" and isinstance(operand, A.Lit) and operand.kind in ("int", "real", "time") \
+                    and not (operand.kind == "int" and operand.type):
                 return A.Lit(-operand.value, operand.type, operand.kind, self.pos(t))
             return A.Unary(t.value, operand, self.pos(t)) if t.value == "-" else operand
         if self.at("NOT"):

@@ -50,6 +50,8 @@ class StatementsMixin:
         code, vt = self.expr(st.value, ctx)
         if lv.kind == "value":
             raise ctx.err("cannot assign to this expression")
+        if st.op == ":=":
+            self.check_constant_fits(st.value, lv.type, ctx)
         const = getattr(lv, "const", False) or self._constant_root(st.target, ctx)
         if const:
             raise ctx.err(f"cannot assign to the constant '{const}'")

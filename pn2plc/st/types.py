@@ -100,6 +100,14 @@ INT_RANK = {"SINT": 1, "USINT": 1, "BYTE": 1, "INT": 2, "UINT": 2, "WORD": 2, "D
             "DWORD": 3, "TIME": 3, "LINT": 4, "ULINT": 4, "LWORD": 4, "LTIME": 4}
 
 
+def constant_range(t: Type):
+    """(lo, hi) an integer constant must lie in to be a value of ``t`` (a literal typed ``t#`` or an
+    untyped one stored into ``t``); None for types whose constants are not range-checked."""
+    if isinstance(t, Elem) and t.kind == "int" and not getattr(t, "is_time", False):
+        return t.lo, t.hi
+    return None
+
+
 class AnyInt(Type):
     """The type of an untyped integer literal: it takes the type of the other operand."""
     name, kind, bits, signed = "ANY_INT", "int", 64, True

@@ -96,9 +96,11 @@ def test_wraparound_cases(decl, body, path, expected):
     assert run(prog(body, decl)).read(path) == expected
 
 
-def test_literal_assignment_wraps_at_compile_time():
-    rt = run(prog("", "a : SINT := 200; b : BYTE := -1; c : INT := INT#16#FFFF;"))
-    assert (rt.read("a"), rt.read("b"), rt.read("c")) == (-56, 255, -1)
+@pytest.mark.parametrize("decl", ["a : SINT := 200;", "b : BYTE := -1;", "c : INT := INT#16#FFFF;"])
+def test_a_literal_outside_its_type_is_refused_not_wrapped(decl):
+    # matiec refuses all three; tests/st/test_constant_ranges.py covers every type's bounds
+    with pytest.raises(StError, match="is out of range for"):
+        run(prog("", decl))
 
 
 def test_mixed_width_arithmetic_uses_the_wider_type():
@@ -184,6 +186,13 @@ def test_random_expressions_match_the_reference(tname, data):
     bits, signed = TYPES[tname]
     expr = data.draw(expressions())
     env = {k: data.draw(values(tname)) for k in "abc"}
+    if expr.strip("()-").isdigit():             # one literal (the parser folds its minus signs)
+        value = (-1) ** expr.count("-") * int(expr.strip("()-"))
+        lo, hi = (-(1 << bits - 1), (1 << bits - 1) - 1) if signed else (0, (1 << bits) - 1)
+        if not lo <= value <= hi:               # a constant that is not a value of r's type
+            with pytest.raises(StError, match=f"{value} is out of range for {tname}"):
+                expr_runtime(tname, expr)
+            return
     rt = expr_runtime(tname, expr)
     try:
         expected = evaluate(expr, env, bits, signed)

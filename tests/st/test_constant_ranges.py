@@ -17,7 +17,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from pn2plc.cli import main
-from pn2plc.st import StError
+from pn2plc.st import Runtime, StError, load_project_text
 from pn2plc.st.check import check_files
 from support.tools import matiec_folder
 from tests.st.st_util import run
@@ -179,6 +179,37 @@ def test_st_check_reports_every_pou_with_an_out_of_range_constant(tmp_path):
     assert sorted((e.pou, e.line, e.message) for e in report.errors) == [
         ("MAIN", 3, "300 is out of range for SINT (-128..127)"),
         ("OTHER", 14, "-1 is out of range for WORD (0..65535)")]
+
+
+PLCOPEN = """<?xml version="1.0" encoding="utf-8"?>
+<project xmlns="http://www.plcopen.org/xml/tc6_0200">
+  <fileHeader companyName="" productName="CODESYS" productVersion="CODESYS V3.5 SP18" creationDateTime="2024-01-01T00:00:00"/>
+  <contentHeader name="ranges.project"><coordinateInfo><fbd><scaling x="1" y="1"/></fbd><ld><scaling x="1" y="1"/></ld>
+  <sfc><scaling x="1" y="1"/></sfc></coordinateInfo></contentHeader>
+  <types><dataTypes/><pous>
+  <pou name="MAIN" pouType="program">
+    <interface><localVars>
+      <variable name="x"><type><TYPE/></type><initialValue><simpleValue value="VALUE"/></initialValue></variable>
+    </localVars></interface>
+    <body><ST><xhtml xmlns="http://www.w3.org/1999/xhtml">x := x;</xhtml></ST></body>
+  </pou>
+  </pous></types>
+  <instances><configurations/></instances>
+</project>
+"""
+
+
+@pytest.mark.parametrize("type_name, value, refused", [
+    ("SINT", "-128", None), ("SINT", "128", 128), ("WORD", "-1", -1), ("WORD", "16#FFFF", None)])
+def test_a_plcopen_initial_value_is_checked_like_st_text(type_name, value, refused):
+    text = PLCOPEN.replace("TYPE", type_name).replace("VALUE", value)
+    if refused is None:
+        assert Runtime(load_project_text(text, "ranges.xml")).read("x") == int(value.replace("16#", "0x"), 0)
+        return
+    lo, hi = bounds(type_name)
+    with pytest.raises(StError, match=rf"^ranges\.xml: POU MAIN, line 1, col 1: {refused} is out of range for "
+                                      rf"{type_name} \({lo}\.\.{hi}\)$"):
+        Runtime(load_project_text(text, "ranges.xml"))
 
 
 # ---------------------------------------------------------------------------- against matiec

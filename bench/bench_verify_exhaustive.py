@@ -9,11 +9,13 @@ embedded runtime and prints the states, the cases and the time, beside the
 figure without the control inputs and restarts (13 inputs: 94 states x 8,192
 combinations x 3 scans + 1 = 2,310,145 cases). ``--count-only`` makes the same
 search with the reference engine alone, level by level in ``--jobs`` processes
-(default 2), and prints its states and cases: a fraction of the time, and it
-proves nothing. The reached states do not depend on the order the search
-reaches them in (the state key leaves out only what no successor's key depends
-on), so the count is verify_exhaustive's (tests/test_bench_count.py compares
-them).
+(default 2), trying one combination per class of events that no listener can
+take (see _combinations), and prints its states and the cases verify_exhaustive
+runs for them: seconds instead of days, and it proves nothing. The reached
+states do not depend on the order the search reaches them in (the state key
+leaves out only what no successor's key depends on), so the count is
+verify_exhaustive's (tests/test_bench_count.py compares them, on nets made to
+catch a wrong reduction too).
 """
 
 from __future__ import annotations
@@ -29,7 +31,7 @@ sys.path.insert(0, str(ROOT))
 
 from pn2plc.analysis.budget import BudgetExceeded, MemoryBudget  # noqa: E402
 from pn2plc.equivalence import (ExhaustiveInputs, Options, _deep_size, combination_count,  # noqa: E402
-                                exhaustive_key, verify_exhaustive)
+                                exhaustive_combinations, exhaustive_key, verify_exhaustive)
 from pn2plc.io import load_net  # noqa: E402
 from pn2plc.supervisor import synthesize  # noqa: E402
 
@@ -45,6 +47,61 @@ _worker = {}  # per process: the net's reference engine and its exhaustive input
 def _start_worker(net, options):
     _worker["engine"] = options.reference(net)
     _worker["inputs"] = ExhaustiveInputs.of(net)
+    _worker["signals"] = _rising_only_signals(net)
+
+
+def _rising_only_signals(net) -> dict[str, list[int]]:
+    """Signal -> its listeners, for the signals that are only rising events: not a level
+    condition, guard, switch or running input, and not the done or error of an execute pin (whose
+    edge releases the pin whether a listener takes it or not)."""
+    from pn2plc.model import LEVEL, UNCONTROLLABLE
+    from pn2plc.model.handshakes import request_pins
+    from pn2plc.semantics import running_inputs
+
+    listeners: dict[str, list[int]] = {}
+    other = {p.switch for p in net.places if p.switch} | {t.guard for t in net.transitions if t.guard}
+    other |= set(running_inputs(net)) | {s for pin in request_pins(net) for s in pin.releases}
+    for i, t in enumerate(net.transitions):
+        if t.kind == UNCONTROLLABLE and t.edge == LEVEL:
+            other.add(t.input_signal)
+        elif t.kind == UNCONTROLLABLE:
+            listeners.setdefault(t.input_signal, []).append(i)
+    return {signal: ts for signal, ts in listeners.items() if signal not in other}
+
+
+def _combinations(net, inputs: ExhaustiveInputs, signals: dict, marking):
+    """The input combinations from a state with ``marking`` that can reach different state keys.
+
+    An event all of whose listeners are disabled in the marking (an OFF switch counted as not
+    restricting) and no uncontrollable firing of the same pass can enable (none puts a token
+    into their presets) can only be a FAULT of its listeners (a RESET taken in the same scan
+    settles the edge memories: then it is no edge at all). A FAULT adds to the fault count and
+    the latched faults, of which the state key keeps only whether one is latched. So the
+    combinations that differ only in such events reach the same keys once each has one of them
+    TRUE or none: those events are tried all FALSE and with the first of them alone TRUE.
+    tests/test_bench_count.py compares the resulting count with verify_exhaustive's, which tries
+    every combination."""
+    from pn2plc.model import UNCONTROLLABLE
+
+    fed = {p for t, transition in enumerate(net.transitions) if transition.kind == UNCONTROLLABLE
+           for p, d in net.change_arcs[t] if d > 0}
+
+    def could_take(t: int) -> bool:
+        pre = net.pre_arcs[t]
+        if any(p in fed for p, _w in pre):
+            return True
+        return all(marking[p] >= w or net.places[p].switch for p, w in pre)
+
+    idle = [s for s, ts in signals.items() if not any(could_take(t) for t in ts)]
+    if len(idle) < 2:
+        return inputs.combinations()
+    free = [n for n in inputs.names if n not in idle]
+    patterns = [dict.fromkeys(idle, False), {**dict.fromkeys(idle, False), idle[0]: True}]
+    chosen = []
+    for values in exhaustive_combinations(free):
+        row = dict(zip(free, values))
+        chosen += [tuple({**row, **pattern}[n] for n in inputs.names) for pattern in patterns]
+    return chosen
 
 
 def _successors(pending):
@@ -57,7 +114,7 @@ def _successors(pending):
     def reached(after):
         found.setdefault(exhaustive_key(engine, inputs, after), (engine.state(), after))
 
-    for values in inputs.combinations():
+    for values in _combinations(engine.net, inputs, _worker["signals"], state[0]):
         row = inputs.row(values)
         after = inputs.settle(row)
         engine.set_state(state)

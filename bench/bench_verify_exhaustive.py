@@ -48,6 +48,7 @@ def _start_worker(net, options):
     _worker["engine"] = options.reference(net)
     _worker["inputs"] = ExhaustiveInputs.of(net)
     _worker["signals"] = _rising_only_signals(net)
+    _worker["fed"] = _fed_places(net)
 
 
 def _rising_only_signals(net) -> dict[str, list[int]]:
@@ -69,7 +70,15 @@ def _rising_only_signals(net) -> dict[str, list[int]]:
     return {signal: ts for signal, ts in listeners.items() if signal not in other}
 
 
-def _combinations(net, inputs: ExhaustiveInputs, signals: dict, marking):
+def _fed_places(net) -> frozenset:
+    """The places an uncontrollable firing puts a token into (one set per net, not per state)."""
+    from pn2plc.model import UNCONTROLLABLE
+
+    return frozenset(p for t, transition in enumerate(net.transitions) if transition.kind == UNCONTROLLABLE
+                     for p, d in net.change_arcs[t] if d > 0)
+
+
+def _combinations(net, inputs: ExhaustiveInputs, signals: dict, marking, fed: frozenset):
     """The input combinations from a state with ``marking`` that can reach different state keys.
 
     An event all of whose listeners are disabled in the marking (an OFF switch counted as not
@@ -81,11 +90,6 @@ def _combinations(net, inputs: ExhaustiveInputs, signals: dict, marking):
     TRUE or none: those events are tried all FALSE and with the first of them alone TRUE.
     tests/test_bench_count.py compares the resulting count with verify_exhaustive's, which tries
     every combination."""
-    from pn2plc.model import UNCONTROLLABLE
-
-    fed = {p for t, transition in enumerate(net.transitions) if transition.kind == UNCONTROLLABLE
-           for p, d in net.change_arcs[t] if d > 0}
-
     def could_take(t: int) -> bool:
         pre = net.pre_arcs[t]
         if any(p in fed for p, _w in pre):
@@ -114,7 +118,7 @@ def _successors(pending):
     def reached(after):
         found.setdefault(exhaustive_key(engine, inputs, after), (engine.state(), after))
 
-    for values in _combinations(engine.net, inputs, _worker["signals"], state[0]):
+    for values in _combinations(engine.net, inputs, _worker["signals"], state[0], _worker["fed"]):
         row = inputs.row(values)
         after = inputs.settle(row)
         engine.set_state(state)

@@ -96,11 +96,11 @@ def test_the_count_tries_one_combination_per_class_of_idle_events():
     net = parse_net_yaml(SERVICES)
     inputs = ExhaustiveInputs.of(net)
     signals = bench._rising_only_signals(net)
-    at_m0 = list(bench._combinations(net, inputs, signals, tuple(net.m0)))
+    at_m0 = list(bench._combinations(net, inputs, signals, tuple(net.m0), bench._fed_places(net)))
     # END1..END3 idle at m0 (nothing feeds a busy place in the pass): 2 of their 8 patterns
     assert len(at_m0) == combination_count(inputs.names) // 4
     busy = tuple(1 - v for v in net.m0)  # every service busy: nothing is idle
-    assert len(list(bench._combinations(net, inputs, signals, busy))) == combination_count(inputs.names)
+    assert len(list(bench._combinations(net, inputs, signals, busy, bench._fed_places(net)))) == combination_count(inputs.names)
 
 
 @pytest.mark.parametrize("text, options", [(SEPARATED, Options()), (AXIS, Options()), (SERVICES, Options()),
